@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.20)
+project(ndacatch VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static layers link into the Python module
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(NDACATCH_BUILD_TESTS "Build the GoogleTest suite and register pytest with ctest" OFF)
+if(DEFINED SKBUILD)  # scikit-build-core sets it when pip builds the wheel
+  set(_ndacatch_python_default ON)
+else()
+  set(_ndacatch_python_default OFF)
+endif()
+option(NDACATCH_BUILD_PYTHON "Build the pybind11 module" ${_ndacatch_python_default})
+option(NDACATCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NDACATCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# --- math layer: Eigen only -------------------------------------------------
+add_library(ndacatch_core STATIC
+  cpp/src/check.cpp
+  cpp/src/contact.cpp
+  cpp/src/grasp_matrix.cpp
+  cpp/src/jacobian.cpp
+  cpp/src/subspace.cpp
+  cpp/src/grasp_properties.cpp
+  cpp/src/manipulability.cpp
+)
+target_include_directories(ndacatch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
+target_link_libraries(ndacatch_core PUBLIC Eigen3::Eigen)
+target_compile_options(ndacatch_core PRIVATE -Wall -Wextra -Wpedantic)
+
+# --- apps ---------------------------------------------------------------------
+add_executable(ndacatch_bench_grasp bench/bench_grasp.cpp)
+target_link_libraries(ndacatch_bench_grasp PRIVATE ndacatch_core)
+
+# --- Python module --------------------------------------------------------------
+if(NDACATCH_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 3.0 CONFIG REQUIRED)
+  pybind11_add_module(_core MODULE
+    bindings/module.cpp
+    bindings/convert.cpp
+    bindings/bind_contact.cpp
+    bindings/bind_grasp_matrix.cpp
+    bindings/bind_jacobian.cpp
+    bindings/bind_grasp_properties.cpp
+    bindings/bind_manipulability.cpp
+  )
+  target_link_libraries(_core PRIVATE ndacatch_core)
+  target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
+  install(TARGETS _core LIBRARY DESTINATION ndacatch)
+  install(TARGETS ndacatch_bench_grasp RUNTIME DESTINATION ndacatch/bin)
+endif()
+
+# --- tests ----------------------------------------------------------------------
+if(NDACATCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()

@@ -1,0 +1,62 @@
+// Per-call timings of the grasp math in C++ for a three-finger hard-contact
+// grasp (G 6 x 9, J 9 x 9). Prints medians in microseconds as JSON.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "ndacatch/grasp_matrix.hpp"
+#include "ndacatch/grasp_properties.hpp"
+#include "ndacatch/jacobian.hpp"
+#include "ndacatch/manipulability.hpp"
+
+using namespace ndacatch;
+
+namespace {
+
+template <class F>
+double median_us(F&& f, int repeat) {
+  // Batches of calls; the median of the per-call batch times resists noise.
+  const int batch = 50;
+  std::vector<double> t;
+  volatile double sink = 0;
+  for (int r = 0; r < std::max(1, repeat / batch); ++r) {
+    const auto a = std::chrono::steady_clock::now();
+    for (int i = 0; i < batch; ++i) sink = sink + f();
+    const auto b = std::chrono::steady_clock::now();
+    t.push_back(std::chrono::duration<double, std::micro>(b - a).count() / batch);
+  }
+  std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+  return t[t.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeat = argc > 1 ? std::atoi(argv[1]) : 20000;
+  // Three hard contacts 120 degrees apart on a 31 mm ball, fingers with
+  // arbitrary (well-conditioned) 3 x 3 Jacobians.
+  Eigen::MatrixXd P(3, 3), N(3, 3);
+  std::vector<Eigen::MatrixXd> fingers;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2 * M_PI * i / 3;
+    P.row(i) << 0.0, 0.031 * std::cos(a), 0.031 * std::sin(a);
+    N.row(i) = -P.row(i).normalized();
+    Eigen::Matrix3d Ji;
+    Ji << 0.05, 0.02 * i, 0.01, -0.03, 0.04, 0.02, 0.01, -0.02, 0.03 + 0.01 * i;
+    fingers.push_back(Ji);
+  }
+  const std::vector<ContactModel> models(3, ContactModel::HardFinger);
+  const Eigen::MatrixXd G = grasp_matrix(P, N, models, Eigen::Vector3d::Zero());
+  const Eigen::MatrixXd J = hand_jacobian(fingers);
+
+  const double t_manip = median_us([&] { return manipulability(G, J).sigma; }, repeat);
+  const double t_analyze = median_us([&] { return analyze_grasp(G, J).rank_GJ * 1.0; }, repeat);
+  const double t_gm = median_us([&] { return grasp_matrix(P, N, models, Eigen::Vector3d::Zero())(0, 0); }, repeat);
+  std::printf("{\"manipulability_us\": %.4f, \"analyze_grasp_us\": %.4f, \"grasp_matrix_us\": %.4f, "
+              "\"sigma\": %.10g}\n",
+              t_manip, t_analyze, t_gm, manipulability(G, J).sigma);
+  return 0;
+}

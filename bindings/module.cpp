@@ -1,0 +1,20 @@
+// The compiled core of ndacatch; python/ndacatch re-exports it.
+#include <pybind11/pybind11.h>
+
+namespace py = pybind11;
+
+void init_contact(py::module_& m);
+void init_grasp_matrix(py::module_& m);
+void init_jacobian(py::module_& m);
+void init_grasp_properties(py::module_& m);
+void init_manipulability(py::module_& m);
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "ndacatch C++ core: grasp analysis (seed 001) and manipulability (seed 000).";
+  m.attr("__version__") = NDACATCH_VERSION;
+  init_contact(m);
+  init_grasp_matrix(m);
+  init_jacobian(m);
+  init_grasp_properties(m);
+  init_manipulability(m);
+}

@@ -1,0 +1,3 @@
+from ndacatch.cli import main
+
+raise SystemExit(main())

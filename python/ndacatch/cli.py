@@ -1,0 +1,95 @@
+"""The `ndacatch` command line."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ndacatch import examples
+from ndacatch.report import format_report, grasp_report
+
+
+class CliError(Exception):
+    """A user error: printed without a traceback, exit status 2."""
+
+
+def load_matrix(path: str, name: str) -> np.ndarray:
+    """A 2-D float matrix from a .npy or .csv (comma-separated) file."""
+    p = Path(path)
+    if not p.is_file():
+        raise CliError(f"{name}: no such file: {path}")
+    try:
+        if p.suffix == ".npy":
+            a = np.load(p, allow_pickle=False)
+        elif p.suffix == ".csv":
+            a = np.loadtxt(p, delimiter=",", ndmin=2)
+        else:
+            raise CliError(f"{name}: expected a .npy or .csv file, got {path}")
+    except CliError:
+        raise
+    except Exception as err:  # numpy's parse errors are of many kinds
+        raise CliError(f"{name}: cannot read {path}: {err}") from err
+    if a.ndim == 1:
+        a = a[:, None]
+    if a.ndim != 2:
+        raise CliError(f"{name}: expected a 2-D matrix in {path}, got {a.ndim}-D")
+    return a
+
+
+def cmd_analyze(args) -> int:
+    if args.G or args.J:
+        if not (args.G and args.J):
+            raise CliError("give both --G and --J (and optionally --J-arm)")
+        G, J = load_matrix(args.G, "--G"), load_matrix(args.J, "--J")
+        J_arm = load_matrix(args.J_arm, "--J-arm") if args.J_arm else None
+        title = f"Grasp from {args.G} and {args.J}" + (f" with arm {args.J_arm}" if J_arm is not None else "")
+    else:
+        ex = examples.EXAMPLES[args.example]()
+        G, J, J_arm, title = ex.G, ex.J_hand, ex.J_arm, ex.description
+    try:
+        report = grasp_report(G, J, J_arm, rtol=args.rtol)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        print(format_report(report, title))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="ndacatch", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("analyze", help="grasp properties, AHO conditions and manipulability")
+    p.add_argument("--example", choices=sorted(examples.EXAMPLES), default="seed001_two_finger",
+                   help="built-in grasp (default: seed 001's two-finger example)")
+    p.add_argument("--G", help="grasp matrix G (n_v x l) as .npy or .csv")
+    p.add_argument("--J", help="hand Jacobian J (l x n_q) as .npy or .csv")
+    p.add_argument("--J-arm", dest="J_arm", help="arm Jacobian J_a (l x n_qa): adds the AHO analysis")
+    p.add_argument("--rtol", type=float, default=1e-9, help="relative rank tolerance (default 1e-9)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.set_defaults(func=cmd_analyze)
+
+    p = sub.add_parser("bench", help="time the grasp math: C++, the Python binding and numpy/SciPy")
+    p.add_argument("--repeat", type=int, default=20000, help="calls per timing (default 20000)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.set_defaults(func=lambda a: __import__("ndacatch.bench", fromlist=["main"]).main(a))
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except CliError as err:
+        print(f"ndacatch {args.command}: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,11 @@
+find_package(GTest 1.10 REQUIRED)
+include(GoogleTest)
+
+add_executable(ndacatch_core_tests
+  test_contact.cpp
+  test_seed001_example.cpp
+  test_grasp_properties.cpp
+  test_manipulability.cpp
+)
+target_link_libraries(ndacatch_core_tests PRIVATE ndacatch_core GTest::gtest_main)
+gtest_discover_tests(ndacatch_core_tests DISCOVERY_TIMEOUT 60)

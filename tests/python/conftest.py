@@ -1,0 +1,42 @@
+"""Analytic grasps shared by the Python tests."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import ndacatch as nc
+
+
+def cartesian_grasp(points, normals, model=nc.ContactModel.HARD_FINGER, center=(0, 0, 0),
+                    finger_jacobians=None):
+    """G and J for contacts driven by Cartesian fingers (world J_i = I, so J_i = R_i^T),
+    or by the given world-frame 3 x k finger Jacobians."""
+    points, normals = np.asarray(points, float), np.asarray(normals, float)
+    G = nc.grasp_matrix(points, normals, model, center)
+    rows = nc.contact_rows(model)
+    blocks = []
+    for i, n in enumerate(normals):
+        R = nc.contact_frame(n)
+        Jw = np.eye(3) if finger_jacobians is None else finger_jacobians[i]
+        blocks.append((R.T @ Jw)[:rows] if rows <= 3 else np.vstack([R.T @ Jw, np.zeros((1, Jw.shape[1]))]))
+    return G, nc.hand_jacobian(blocks)
+
+
+def ring(m=3, rho=0.031, axis=0):
+    """m contacts evenly on a circle of radius rho about world axis `axis`, normals inward."""
+    a = 2 * np.pi * np.arange(m) / m
+    u, w = [k for k in range(3) if k != axis]
+    pts = np.zeros((m, 3))
+    pts[:, u], pts[:, w] = rho * np.cos(a), rho * np.sin(a)
+    return pts, -pts / rho
+
+
+@pytest.fixture
+def seed001():
+    return nc.examples.seed001_two_finger()
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(12345)
