@@ -23,18 +23,26 @@ namespace {
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
 
 // S = I - G (G^T G + J J^T)^-1 G^T when M = [G^T -J] has full row rank
-// (the projector onto range(M^T) is M^T (M M^T)^-1 M). Returns false when the
-// Gram matrix is too ill-conditioned for this to be accurate.
+// (the projector onto range(M^T) is M^T (M M^T)^-1 M). Stack-sized for up to
+// kMaxGramRows contact rows (no heap allocation on the hot path). Returns
+// false when l is larger or the Gram matrix is too ill-conditioned for this
+// to be accurate; the QR path then decides.
+constexpr int kMaxGramRows = 24;
+using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGramRows, kMaxGramRows>;
+using Rect = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGramRows, 6>;
+
 bool projector_block_by_gram(const Eigen::Ref<const Eigen::MatrixXd>& G,
                              const Eigen::Ref<const Eigen::MatrixXd>& J, Small& S) {
-  Eigen::MatrixXd gram = G.transpose() * G;
+  if (G.cols() > kMaxGramRows) return false;
+  Gram gram = G.transpose() * G;
   gram.noalias() += J * J.transpose();
-  Eigen::LLT<Eigen::MatrixXd> llt(gram);
+  Eigen::LLT<Gram> llt(gram);
   if (llt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd d = llt.matrixLLT().diagonal();
+  const auto d = llt.matrixLLT().diagonal();
   // cond(gram) ~ (max/min diagonal of L)^2; keep the error below ~1e-10.
   if (!(d.minCoeff() > 1e-3 * d.maxCoeff())) return false;
-  const Eigen::MatrixXd X = llt.matrixL().solve(G.transpose());  // L^-1 G^T
+  Rect X = G.transpose();
+  llt.matrixL().solveInPlace(X);  // L^-1 G^T
   S = Small::Identity(G.rows(), G.rows());
   S.noalias() -= X.transpose() * X;
   return true;
