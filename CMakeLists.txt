@@ -39,9 +39,32 @@ target_include_directories(ndacatch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/
 target_link_libraries(ndacatch_core PUBLIC Eigen3::Eigen)
 target_compile_options(ndacatch_core PRIVATE -Wall -Wextra -Wpedantic)
 
+# --- kinematics + planning: math, urdfdom, NLopt -----------------------------------
+# Debian's urdfdom config is usable but the plain find_* is enough and robust.
+find_path(URDFDOM_INCLUDE_DIR urdf_parser/urdf_parser.h PATH_SUFFIXES urdfdom REQUIRED)
+find_path(URDFDOM_HEADERS_INCLUDE_DIR urdf_model/model.h PATH_SUFFIXES urdfdom_headers REQUIRED)
+find_library(URDFDOM_MODEL_LIBRARY urdfdom_model REQUIRED)
+find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
+find_path(NLOPT_INCLUDE_DIR nlopt.hpp REQUIRED)
+find_library(NLOPT_CXX_LIBRARY nlopt_cxx REQUIRED)
+
+add_library(ndacatch_kinematics STATIC
+  cpp/src/hand_model.cpp
+  cpp/src/fingertip_ik.cpp
+  cpp/src/hand_collision.cpp
+)
+target_include_directories(ndacatch_kinematics SYSTEM PRIVATE ${URDFDOM_INCLUDE_DIR} ${URDFDOM_HEADERS_INCLUDE_DIR})
+target_link_libraries(ndacatch_kinematics PUBLIC ndacatch_core PRIVATE ${URDFDOM_MODEL_LIBRARY} ${CONSOLE_BRIDGE_LIBRARY})
+target_compile_options(ndacatch_kinematics PRIVATE -Wall -Wextra)
+
+add_library(ndacatch_planning STATIC cpp/src/catch_planner.cpp)
+target_include_directories(ndacatch_planning SYSTEM PRIVATE ${NLOPT_INCLUDE_DIR})
+target_link_libraries(ndacatch_planning PUBLIC ndacatch_kinematics PRIVATE ${NLOPT_CXX_LIBRARY})
+target_compile_options(ndacatch_planning PRIVATE -Wall -Wextra)
+
 # --- apps ---------------------------------------------------------------------
 add_executable(ndacatch_bench_grasp bench/bench_grasp.cpp)
-target_link_libraries(ndacatch_bench_grasp PRIVATE ndacatch_core)
+target_link_libraries(ndacatch_bench_grasp PRIVATE ndacatch_planning)
 
 # --- Python module --------------------------------------------------------------
 if(NDACATCH_BUILD_PYTHON)
@@ -55,8 +78,10 @@ if(NDACATCH_BUILD_PYTHON)
     bindings/bind_jacobian.cpp
     bindings/bind_grasp_properties.cpp
     bindings/bind_manipulability.cpp
+    bindings/bind_hand_model.cpp
+    bindings/bind_catch_planner.cpp
   )
-  target_link_libraries(_core PRIVATE ndacatch_core)
+  target_link_libraries(_core PRIVATE ndacatch_planning)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
   install(TARGETS ndacatch_bench_grasp RUNTIME DESTINATION ndacatch/bin)

@@ -8,13 +8,17 @@ void init_grasp_matrix(py::module_& m);
 void init_jacobian(py::module_& m);
 void init_grasp_properties(py::module_& m);
 void init_manipulability(py::module_& m);
+void init_hand_model(py::module_& m);
+void init_catch_planner(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "ndacatch C++ core: grasp analysis (seed 001) and manipulability (seed 000).";
+  m.doc() = "ndacatch C++ core: grasp analysis (seed 001), manipulability (seed 000), the hand model and the catching-grasp planner.";
   m.attr("__version__") = NDACATCH_VERSION;
   init_contact(m);
   init_grasp_matrix(m);
   init_jacobian(m);
   init_grasp_properties(m);
   init_manipulability(m);
+  init_hand_model(m);
+  init_catch_planner(m);
 }

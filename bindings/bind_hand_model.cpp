@@ -1,0 +1,201 @@
+#include <pybind11/stl.h>
+
+#include "convert.hpp"
+#include "ndacatch/fingertip_ik.hpp"
+#include "ndacatch/hand_collision.hpp"
+#include "ndacatch/hand_model.hpp"
+
+namespace py = pybind11;
+using namespace ndacatch;
+
+namespace {
+
+int link_arg(const HandModel& h, const py::handle& link) {
+  if (py::isinstance<py::str>(link)) return h.link_index(link.cast<std::string>());
+  if (py::isinstance<py::int_>(link) && !py::isinstance<py::bool_>(link)) {
+    const int i = link.cast<int>();
+    if (i < 0 || i >= static_cast<int>(h.links().size()))
+      throw py::value_error("link index " + std::to_string(i) + " out of range");
+    return i;
+  }
+  throw py::type_error("link must be a link name or index");
+}
+
+int finger_arg(const HandModel& h, const py::handle& finger) {
+  if (py::isinstance<py::str>(finger)) return h.finger_index(finger.cast<std::string>());
+  if (py::isinstance<py::int_>(finger) && !py::isinstance<py::bool_>(finger)) {
+    const int i = finger.cast<int>();
+    if (i < 0 || i >= h.n_fingers()) throw py::value_error("finger index " + std::to_string(i) + " out of range");
+    return i;
+  }
+  throw py::type_error("finger must be a finger name or index");
+}
+
+Eigen::VectorXd q_arg(const HandModel& h, const py::handle& q, const char* name = "q") {
+  return py_convert::vector(q, name, h.n_joints());
+}
+
+Eigen::VectorXd mid_range(const HandModel& h) {
+  const Eigen::MatrixX2d L = h.joint_limits();
+  return (L.col(0) + L.col(1)) / 2;
+}
+
+template <class F>
+std::vector<std::string> names(const std::vector<F>& items) {
+  std::vector<std::string> out;
+  for (const auto& x : items) out.push_back(x.name);
+  return out;
+}
+
+}  // namespace
+
+void init_hand_model(py::module_& m) {
+  py::class_<HandModel>(m, "Hand",
+                        "A multi-fingered hand read from URDF: fingers are the chains from the root link to\n"
+                        "each leaf link (ordered by the leaf's name), whose sphere collision is the fingertip.\n"
+                        "Joints are ordered finger by finger, base to tip. Positions in metres, angles in\n"
+                        "radians, everything in the world frame (the hand's base at the origin).")
+      .def_static("from_urdf", &HandModel::from_urdf_file, py::arg("path"),
+                  "Load a hand from a URDF file. Raises ValueError naming what is wrong with it.")
+      .def_static("from_urdf_string", &HandModel::from_urdf_string, py::arg("xml"),
+                  "Load a hand from URDF text.")
+      .def_property_readonly("name", &HandModel::name)
+      .def_property_readonly("n_joints", &HandModel::n_joints)
+      .def_property_readonly("n_fingers", &HandModel::n_fingers)
+      .def_property_readonly("joint_names", [](const HandModel& h) { return names(h.joints()); })
+      .def_property_readonly("finger_names", [](const HandModel& h) { return names(h.fingers()); })
+      .def_property_readonly("link_names", [](const HandModel& h) { return names(h.links()); })
+      .def_property_readonly("fingertip_links",
+                             [](const HandModel& h) {
+                               std::vector<std::string> out;
+                               for (const auto& f : h.fingers()) out.push_back(h.links()[f.tip_link].name);
+                               return out;
+                             })
+      .def_property_readonly("finger_joints",
+                             [](const HandModel& h) {
+                               std::vector<std::vector<int>> out;
+                               for (const auto& f : h.fingers()) out.push_back(f.joints);
+                               return out;
+                             },
+                             "Per finger, the indices of its joints in q.")
+      .def_property_readonly("fingertip_radii",
+                             [](const HandModel& h) {
+                               std::vector<double> out;
+                               for (const auto& f : h.fingers()) out.push_back(f.tip_radius);
+                               return out;
+                             })
+      .def_property_readonly("joint_limits", &HandModel::joint_limits, "(n_joints, 2): lower, upper (rad).")
+      .def_property_readonly("velocity_limits", &HandModel::velocity_limits, "(n_joints,) rad/s.")
+      .def_property_readonly("effort_limits", &HandModel::effort_limits, "(n_joints,) N m.")
+      .def_property_readonly("total_mass", &HandModel::total_mass, "kg.")
+      .def("mid_range", &mid_range, "The middle of every joint's range.")
+      .def(
+          "link_pose",
+          [](const HandModel& h, const py::handle& q, const py::handle& link) {
+            return Eigen::Matrix4d(h.link_pose(q_arg(h, q), link_arg(h, link)).matrix());
+          },
+          py::arg("q"), py::arg("link"), "World pose (4, 4) of a link (name or index).")
+      .def(
+          "point_position",
+          [](const HandModel& h, const py::handle& q, const py::handle& link, const py::handle& point) {
+            return h.point_position(q_arg(h, q), link_arg(h, link), py_convert::vector(point, "point", 3));
+          },
+          py::arg("q"), py::arg("link"), py::arg("point"),
+          "World position (3,) of a point given in the link's own frame.")
+      .def(
+          "point_jacobian",
+          [](const HandModel& h, const py::handle& q, const py::handle& link, const py::handle& point) {
+            return Eigen::MatrixXd(
+                h.point_jacobian(q_arg(h, q), link_arg(h, link), py_convert::vector(point, "point", 3)));
+          },
+          py::arg("q"), py::arg("link"), py::arg("point"),
+          "World-frame Jacobian (3, n_joints) of a point given in the link's own frame.")
+      .def(
+          "angular_jacobian",
+          [](const HandModel& h, const py::handle& q, const py::handle& link) {
+            return Eigen::MatrixXd(h.angular_jacobian(q_arg(h, q), link_arg(h, link)));
+          },
+          py::arg("q"), py::arg("link"), "World-frame angular-velocity Jacobian (3, n_joints) of a link.")
+      .def(
+          "fingertip_center",
+          [](const HandModel& h, const py::handle& q, const py::handle& finger) {
+            return h.fingertip_center(q_arg(h, q), finger_arg(h, finger));
+          },
+          py::arg("q"), py::arg("finger"), "World centre (3,) of a finger's fingertip sphere.")
+      .def(
+          "fingertip_ik",
+          [](const HandModel& h, const py::handle& finger, const py::handle& point, const py::handle& normal,
+             const py::handle& q0) {
+            const int f = finger_arg(h, finger);
+            const Eigen::VectorXd start = q0.is_none() ? mid_range(h) : q_arg(h, q0, "q0");
+            const IkResult r = fingertip_ik(h, f, py_convert::vector(point, "contact_point", 3),
+                                            py_convert::vector(normal, "normal", 3), start);
+            if (!r.ok) throw py::value_error(r.reason);
+            return r.q;
+          },
+          py::arg("finger"), py::arg("contact_point"), py::arg("normal"), py::arg("q0") = py::none(),
+          "Joint angles (n_joints,) that put the finger's fingertip sphere on contact_point with the\n"
+          "given inward normal (the sphere's centre at contact_point - r * normal), within the joint\n"
+          "limits; the other fingers keep q0 (default: the middle of the ranges). Raises ValueError\n"
+          "when the point is unreachable.")
+      .def(
+          "hand_jacobian",
+          [](const HandModel& h, const py::handle& q, const py::handle& fingers, const py::handle& points,
+             const py::handle& normals, const py::handle& models) {
+            const Eigen::MatrixXd P = py_convert::matrix(points, "points", 2, -1, 3);
+            const Eigen::MatrixXd N = py_convert::matrix(normals, "normals", 2, P.rows(), 3);
+            const auto mods = py_convert::models(models, P.rows());
+            if (!py::isinstance<py::sequence>(fingers) || py::len(fingers) != static_cast<std::size_t>(P.rows()))
+              throw py::value_error("fingers must list one finger per contact (" + std::to_string(P.rows()) + ")");
+            std::vector<FingerContact> cs;
+            for (Eigen::Index i = 0; i < P.rows(); ++i)
+              cs.push_back({finger_arg(h, fingers.cast<py::sequence>()[i]), P.row(i).transpose(),
+                            N.row(i).transpose(), mods[i]});
+            return h.hand_jacobian(q_arg(h, q), cs);
+          },
+          py::arg("q"), py::arg("fingers"), py::arg("points"), py::arg("normals"),
+          py::arg("models") = ContactModel::HardFinger,
+          "Hand Jacobian J (l, n_joints) in the contact frames of grasp_matrix(): J qdot = v_s for\n"
+          "contacts of `fingers` at world `points` (m, 3) with inward `normals` (m, 3).")
+      .def(
+          "clearance",
+          [](const HandModel& h, const py::handle& q, const py::handle& center, double radius,
+             const py::handle& touching) {
+            std::vector<int> t;
+            if (touching.is_none())
+              for (int f = 0; f < h.n_fingers(); ++f) t.push_back(f);
+            else
+              for (const auto& f : touching.cast<py::sequence>()) t.push_back(finger_arg(h, f));
+            const Clearance c = hand_clearance(h, q_arg(h, q), py_convert::vector(center, "ball_center", 3), radius, t);
+            return py::make_tuple(c.distance, c.pair);
+          },
+          py::arg("q"), py::arg("ball_center"), py::arg("ball_radius"), py::arg("touching") = py::none(),
+          "(gap, pair): the smallest gap (m, negative: penetration) between bodies that must not touch:\n"
+          "the ball and every hand primitive but the fingertips of `touching` (default: all fingers),\n"
+          "different fingers, and fingers and palm.")
+      .def(
+          "collision_primitives",
+          [](const HandModel& h, const py::handle& q) {
+            const auto T = h.link_poses(q_arg(h, q));
+            py::list out;
+            const char* kinds[] = {"sphere", "cylinder", "box"};
+            for (std::size_t l = 0; l < h.links().size(); ++l)
+              for (const auto& p : h.links()[l].collisions) {
+                py::dict d;
+                d["link"] = h.links()[l].name;
+                d["finger"] = h.links()[l].finger;
+                d["kind"] = kinds[static_cast<int>(p.kind)];
+                d["pose"] = Eigen::Matrix4d((T[l] * p.origin).matrix());
+                d["radius"] = p.radius;
+                d["length"] = p.length;
+                d["size"] = p.size;
+                out.append(d);
+              }
+            return out;
+          },
+          py::arg("q"), "The collision primitives placed in the world at q (dicts: link, kind, pose, sizes).")
+      .def("__repr__", [](const HandModel& h) {
+        return "Hand('" + h.name() + "', fingers=" + std::to_string(h.n_fingers()) +
+               ", joints=" + std::to_string(h.n_joints()) + ")";
+      });
+}

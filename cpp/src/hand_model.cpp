@@ -1,0 +1,343 @@
+#include "ndacatch/hand_model.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "ndacatch/jacobian.hpp"
+
+namespace ndacatch {
+namespace {
+
+// urdfdom reports why a parse failed only through console_bridge; collect
+// those messages so the exception can name the problem.
+class CollectErrors : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) text_ += (text_.empty() ? "" : "; ") + text;
+  }
+  std::string text_;
+};
+
+urdf::ModelInterfaceSharedPtr parse_reporting_errors(const std::string& xml) {
+  static std::mutex mutex;  // console_bridge's handler is process-wide
+  std::lock_guard<std::mutex> lock(mutex);
+  CollectErrors errors;
+  console_bridge::useOutputHandler(&errors);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    errors.text_ += e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model)
+    throw std::invalid_argument("malformed URDF: " +
+                                (errors.text_.empty() ? std::string("urdfdom could not parse it") : errors.text_));
+  return model;
+}
+
+Eigen::Isometry3d to_iso(const urdf::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return T;
+}
+
+Primitive to_primitive(const urdf::Collision& c, const std::string& link) {
+  Primitive p;
+  p.origin = to_iso(c.origin);
+  if (!c.geometry) throw std::invalid_argument("malformed URDF: link '" + link + "' has a collision without geometry");
+  switch (c.geometry->type) {
+    case urdf::Geometry::SPHERE:
+      p.kind = Primitive::Kind::Sphere;
+      p.radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto& g = static_cast<const urdf::Cylinder&>(*c.geometry);
+      p.kind = Primitive::Kind::Cylinder;
+      p.radius = g.radius;
+      p.length = g.length;
+      break;
+    }
+    case urdf::Geometry::BOX: {
+      const auto& g = static_cast<const urdf::Box&>(*c.geometry);
+      p.kind = Primitive::Kind::Box;
+      p.size = Eigen::Vector3d(g.dim.x, g.dim.y, g.dim.z);
+      break;
+    }
+    default:
+      throw std::invalid_argument("URDF link '" + link +
+                                  "' has a mesh collision: only box, cylinder and sphere are supported");
+  }
+  return p;
+}
+
+// The finger name of a tip link: its name without a trailing "_tip".
+std::string finger_name_of(const std::string& tip) {
+  const std::string suffix = "_tip";
+  if (tip.size() > suffix.size() && tip.compare(tip.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return tip.substr(0, tip.size() - suffix.size());
+  return tip;
+}
+
+}  // namespace
+
+HandModel HandModel::from_urdf_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read URDF file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return from_urdf_string(ss.str());
+}
+
+HandModel HandModel::from_urdf_string(const std::string& xml) {
+  const urdf::ModelInterfaceSharedPtr model = parse_reporting_errors(xml);
+  HandModel hand;
+  hand.name_ = model->getName();
+
+  // Walk the tree from the root, parents before children; a link reached
+  // twice means the "tree" has a loop (urdfdom does not check this).
+  struct Item { urdf::LinkConstSharedPtr link; int parent; };
+  std::vector<Item> stack{{model->getRoot(), -1}};
+  std::set<std::string> seen;
+  std::vector<std::vector<int>> children;
+  while (!stack.empty()) {
+    const Item it = stack.back();
+    stack.pop_back();
+    const std::string& lname = it.link->name;
+    if (!seen.insert(lname).second)
+      throw std::invalid_argument("malformed URDF: link '" + lname + "' is reached twice (a kinematic loop)");
+    HandLink L;
+    L.name = lname;
+    L.parent = it.parent;
+    if (it.link->inertial) {
+      const auto& in = *it.link->inertial;
+      L.mass = in.mass;
+      const Eigen::Isometry3d o = to_iso(in.origin);
+      L.com = o.translation();
+      Eigen::Matrix3d I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      L.inertia = o.linear() * I * o.linear().transpose();
+    }
+    for (const auto& c : it.link->collision_array) L.collisions.push_back(to_primitive(*c, lname));
+    if (const auto& j = it.link->parent_joint) {
+      L.origin = to_iso(j->parent_to_joint_origin_transform);
+      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
+        L.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+        if (!(L.axis.norm() > 1e-12)) throw std::invalid_argument("URDF joint '" + j->name + "' has a zero axis");
+        L.axis.normalize();
+        if (!j->limits)
+          throw std::invalid_argument("URDF joint '" + j->name + "' has no <limit>: joint limits are required");
+        HandJoint J;
+        J.name = j->name;
+        J.lower = j->limits->lower;
+        J.upper = j->limits->upper;
+        J.velocity = j->limits->velocity;
+        J.effort = j->limits->effort;
+        if (!(J.lower < J.upper))
+          throw std::invalid_argument("URDF joint '" + j->name + "' has lower limit >= upper limit");
+        if (!(J.velocity > 0) || !(J.effort > 0))
+          throw std::invalid_argument("URDF joint '" + j->name + "' needs positive velocity and effort limits");
+        hand.joints_.push_back(J);  // re-ordered by finger below
+        L.joint = static_cast<int>(hand.joints_.size()) - 1;
+      } else if (j->type != urdf::Joint::FIXED) {
+        const char* kinds[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
+        throw std::invalid_argument("URDF joint '" + j->name + "' is " + kinds[j->type] +
+                                    ": a hand joint must be revolute (or fixed)");
+      }
+    }
+    const int index = static_cast<int>(hand.links_.size());
+    hand.links_.push_back(L);
+    children.emplace_back();
+    if (it.parent >= 0) children[it.parent].push_back(index);
+    // Push children in reverse so that they are visited in URDF order.
+    for (auto c = it.link->child_links.rbegin(); c != it.link->child_links.rend(); ++c)
+      stack.push_back({*c, index});
+  }
+
+  // Fingers: the leaves, in order of name; the tip must carry a sphere.
+  std::vector<int> leaves;
+  for (int i = 0; i < static_cast<int>(hand.links_.size()); ++i)
+    if (children[i].empty() && i != 0) leaves.push_back(i);
+  std::sort(leaves.begin(), leaves.end(),
+            [&](int a, int b) { return hand.links_[a].name < hand.links_[b].name; });
+  if (leaves.empty()) throw std::invalid_argument("URDF hand has no fingers (no links beyond the root)");
+  std::vector<HandJoint> ordered;
+  std::vector<int> remap(hand.joints_.size(), -1);
+  for (int f = 0; f < static_cast<int>(leaves.size()); ++f) {
+    const int tip = leaves[f];
+    Finger F;
+    F.tip_link = tip;
+    F.name = finger_name_of(hand.links_[tip].name);
+    const auto sphere = std::find_if(hand.links_[tip].collisions.begin(), hand.links_[tip].collisions.end(),
+                                     [](const Primitive& p) { return p.kind == Primitive::Kind::Sphere; });
+    if (sphere == hand.links_[tip].collisions.end())
+      throw std::invalid_argument("URDF finger ending in link '" + hand.links_[tip].name +
+                                  "' has no fingertip: its last link needs a sphere collision");
+    F.tip_center = sphere->origin.translation();
+    F.tip_radius = sphere->radius;
+    std::vector<int> path;
+    for (int l = tip; l > 0; l = hand.links_[l].parent) path.push_back(l);
+    std::reverse(path.begin(), path.end());
+    for (int l : path) {
+      HandLink& L = hand.links_[l];
+      if (L.finger >= 0)
+        throw std::invalid_argument("URDF fingers '" + hand.fingers_[L.finger].name + "' and '" + F.name +
+                                    "' share link '" + L.name + "': fingers must branch at the root");
+      L.finger = f;
+      if (L.joint >= 0) {
+        remap[L.joint] = static_cast<int>(ordered.size());
+        HandJoint J = hand.joints_[L.joint];
+        J.link = l;
+        J.finger = f;
+        F.joints.push_back(static_cast<int>(ordered.size()));
+        ordered.push_back(J);
+      }
+    }
+    if (F.joints.empty()) throw std::invalid_argument("URDF finger '" + F.name + "' has no revolute joint");
+    hand.fingers_.push_back(F);
+  }
+  for (auto& L : hand.links_)
+    if (L.joint >= 0) L.joint = remap[L.joint];
+  hand.joints_ = ordered;
+
+  // Per link, the joints between it and the root (for Jacobians).
+  hand.chain_.resize(hand.links_.size());
+  for (int l = 1; l < static_cast<int>(hand.links_.size()); ++l) {
+    hand.chain_[l] = hand.chain_[hand.links_[l].parent];
+    if (hand.links_[l].joint >= 0) hand.chain_[l].push_back(hand.links_[l].joint);
+  }
+  return hand;
+}
+
+int HandModel::link_index(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(links_.size()); ++i)
+    if (links_[i].name == name) return i;
+  throw std::invalid_argument("unknown link '" + name + "'");
+}
+
+int HandModel::finger_index(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(fingers_.size()); ++i)
+    if (fingers_[i].name == name) return i;
+  throw std::invalid_argument("unknown finger '" + name + "'");
+}
+
+Eigen::MatrixX2d HandModel::joint_limits() const {
+  Eigen::MatrixX2d L(n_joints(), 2);
+  for (int i = 0; i < n_joints(); ++i) L.row(i) << joints_[i].lower, joints_[i].upper;
+  return L;
+}
+
+Eigen::VectorXd HandModel::velocity_limits() const {
+  Eigen::VectorXd v(n_joints());
+  for (int i = 0; i < n_joints(); ++i) v(i) = joints_[i].velocity;
+  return v;
+}
+
+Eigen::VectorXd HandModel::effort_limits() const {
+  Eigen::VectorXd v(n_joints());
+  for (int i = 0; i < n_joints(); ++i) v(i) = joints_[i].effort;
+  return v;
+}
+
+double HandModel::total_mass() const {
+  double m = 0;
+  for (const auto& L : links_) m += L.mass;
+  return m;
+}
+
+void HandModel::check_q(const Eigen::Ref<const Eigen::VectorXd>& q, const char* name) const {
+  if (q.size() != n_joints())
+    throw std::invalid_argument(std::string(name) + " must have " + std::to_string(n_joints()) +
+                                " joint values, got " + std::to_string(q.size()));
+  if (!q.allFinite()) throw std::invalid_argument(std::string(name) + " contains NaN or infinite values");
+}
+
+std::vector<Eigen::Isometry3d> HandModel::link_poses(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  check_q(q);
+  std::vector<Eigen::Isometry3d> T(links_.size());
+  T[0] = base_;
+  for (std::size_t l = 1; l < links_.size(); ++l) {
+    const HandLink& L = links_[l];
+    T[l] = T[L.parent] * L.origin;
+    if (L.joint >= 0) T[l].linear() = T[l].linear() * Eigen::AngleAxisd(q(L.joint), L.axis).toRotationMatrix();
+  }
+  return T;
+}
+
+Eigen::Isometry3d HandModel::link_pose(const Eigen::Ref<const Eigen::VectorXd>& q, int link) const {
+  if (link < 0 || link >= static_cast<int>(links_.size())) throw std::invalid_argument("link index out of range");
+  return link_poses(q)[link];
+}
+
+Eigen::Vector3d HandModel::point_position(const Eigen::Ref<const Eigen::VectorXd>& q, int link,
+                                          const Eigen::Vector3d& point) const {
+  return link_pose(q, link) * point;
+}
+
+Eigen::Matrix3Xd HandModel::point_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, int link,
+                                           const Eigen::Vector3d& point) const {
+  const auto T = link_poses(q);
+  const Eigen::Vector3d p = T.at(link) * point;
+  Eigen::Matrix3Xd Jp = Eigen::Matrix3Xd::Zero(3, n_joints());
+  for (int j : chain_[link]) {
+    const int l = joints_[j].link;
+    const Eigen::Vector3d z = T[l].linear() * links_[l].axis;
+    Jp.col(j) = z.cross(p - T[l].translation());
+  }
+  return Jp;
+}
+
+Eigen::Matrix3Xd HandModel::angular_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, int link) const {
+  const auto T = link_poses(q);
+  Eigen::Matrix3Xd Jw = Eigen::Matrix3Xd::Zero(3, n_joints());
+  for (int j : chain_.at(link)) Jw.col(j) = T[joints_[j].link].linear() * links_[joints_[j].link].axis;
+  return Jw;
+}
+
+Eigen::Vector3d HandModel::fingertip_center(const Eigen::Ref<const Eigen::VectorXd>& q, int finger) const {
+  const Finger& F = fingers_.at(finger);
+  return point_position(q, F.tip_link, F.tip_center);
+}
+
+Eigen::MatrixXd HandModel::hand_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const std::vector<FingerContact>& contacts) const {
+  const auto T = link_poses(q);
+  int l = 0;
+  for (const auto& c : contacts) {
+    if (c.finger < 0 || c.finger >= n_fingers())
+      throw std::invalid_argument("contact finger index " + std::to_string(c.finger) + " out of range");
+    if (!c.point.allFinite() || !c.normal.allFinite())
+      throw std::invalid_argument("contact point or normal contains NaN or infinite values");
+    l += contact_rows(c.model);
+  }
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(l, n_joints());
+  int row = 0;
+  for (const auto& c : contacts) {
+    const Eigen::Matrix3d R = contact_frame(c.normal);
+    const int rows = contact_rows(c.model);
+    const int tip = fingers_[c.finger].tip_link;
+    for (int j : chain_[tip]) {
+      const int jl = joints_[j].link;
+      const Eigen::Vector3d z = T[jl].linear() * links_[jl].axis;
+      const Eigen::Vector3d v = z.cross(c.point - T[jl].translation());  // finger point at the contact
+      const Eigen::Vector3d local = R.transpose() * v;
+      J.block(row, j, std::min(rows, 3), 1) = local.head(std::min(rows, 3));
+      if (rows == 4) J(row + 3, j) = R.col(0).dot(z);
+    }
+    row += rows;
+  }
+  return J;
+}
+
+}  // namespace ndacatch
