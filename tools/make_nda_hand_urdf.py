@@ -58,7 +58,7 @@ def cyl_inertia_x(m: float, r: float, length: float) -> tuple[float, float, floa
 
 
 def fmt(v) -> str:
-    return " ".join(f"{x:.6g}" for x in v)
+    return " ".join(f"{x:.12g}" for x in v)
 
 
 def inertial(m, com, ixx, iyy, izz) -> str:
@@ -79,7 +79,7 @@ def both(xyz, rpy, geometry) -> str:
 def cylinder_link(name: str, m: float, r: float, length: float, end_sphere: bool) -> str:
     """A link along its x-axis from 0 to `length`: a cylinder (+ a sphere at the far end,
     making a capsule joint cover)."""
-    along_x = (0, math.pi / 2, 0)
+    along_x = (0, math.pi / 2, 0)  # cylinders lie along z in URDF
     body = both((length / 2, 0, 0), along_x, f'<cylinder radius="{r:.6g}" length="{length:.6g}"/>')
     if end_sphere:
         body += both((length, 0, 0), (0, 0, 0), f'<sphere radius="{r:.6g}"/>')

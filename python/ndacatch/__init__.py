@@ -12,7 +12,9 @@ from ndacatch._core import (
     ArmHandAnalysis,
     ContactModel,
     GraspAnalysis,
+    Hand,
     Manipulability,
+    PlannerOptions,
     __version__,
     analyze_arm_hand,
     analyze_grasp,
@@ -21,17 +23,33 @@ from ndacatch._core import (
     contact_rows,
     grasp_matrix,
     hand_jacobian,
+    line1_position,
     manipulability,
     planar_grasp_matrix,
 )
 from ndacatch import examples
+from ndacatch.data import NDA_HAND_URDF
+from ndacatch.planning import Candidate, Plan, plan_catch_grasps
+
+
+def _nda_hand() -> Hand:
+    """The NDA Hand of seed 000 (python/ndacatch/data/nda_hand.urdf)."""
+    return Hand.from_urdf(str(NDA_HAND_URDF))
+
+
+Hand.nda = staticmethod(_nda_hand)
 
 __all__ = [
     "DEFAULT_RTOL",
     "ArmHandAnalysis",
     "ContactModel",
+    "Candidate",
     "GraspAnalysis",
+    "Hand",
     "Manipulability",
+    "NDA_HAND_URDF",
+    "Plan",
+    "PlannerOptions",
     "__version__",
     "analyze_arm_hand",
     "analyze_grasp",
@@ -41,6 +59,8 @@ __all__ = [
     "examples",
     "grasp_matrix",
     "hand_jacobian",
+    "line1_position",
     "manipulability",
+    "plan_catch_grasps",
     "planar_grasp_matrix",
 ]

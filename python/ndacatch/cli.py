@@ -61,6 +61,34 @@ def cmd_analyze(args) -> int:
     return 0
 
 
+def cmd_plan(args) -> int:
+    from ndacatch import Hand, plan_catch_grasps  # noqa: PLC0415
+    from ndacatch.plots import plot_hand_grasps, plot_sigma  # noqa: PLC0415
+
+    try:
+        hand = Hand.from_urdf(args.urdf) if args.urdf else Hand.nda()
+        plan = plan_catch_grasps(hand, ball_speed_x=args.ball_speed, x_c=args.x_c, x2=args.x2,
+                                 offset_limit_deg=args.offset_limit)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    plan.save(out / "plan.json")
+    plan.to_csv(out / "plan.csv")
+    if args.json:
+        print(json.dumps(plan.to_dict(), indent=1))
+    else:
+        print(plan.table())
+    if not args.no_plots:
+        plot_sigma(plan, out / "sigma.png")
+        if plan.feasible:
+            plot_hand_grasps(hand, plan, out / "hand.png")
+    if not args.json:
+        print(f"\nwrote {out / 'plan.json'}, {out / 'plan.csv'}" + ("" if args.no_plots else
+                                                                   f", {out / 'sigma.png'}, {out / 'hand.png'}"))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ndacatch", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -74,6 +102,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rtol", type=float, default=1e-9, help="relative rank tolerance (default 1e-9)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=cmd_analyze)
+
+    p = sub.add_parser("plan", help="plan the catching grasps of seed 000 (21 candidates on line 3)")
+    p.add_argument("--urdf", help="hand URDF (default: the built-in NDA Hand)")
+    p.add_argument("--out", default="out/plan", help="output directory (default out/plan)")
+    p.add_argument("--ball-speed", type=float, default=-3.0, help="v_x of eq. (6) in m/s (default -3)")
+    p.add_argument("--x-c", type=float, default=0.07, help="line 3 / catching line x_c in m (default 0.07)")
+    p.add_argument("--x2", type=float, default=0.15, help="line 2 in m (default 0.15)")
+    p.add_argument("--offset-limit", type=float, default=15.0, help="|u|, |v| bound in degrees (default 15)")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG pictures")
+    p.add_argument("--json", action="store_true", help="print the plan as JSON instead of a table")
+    p.set_defaults(func=cmd_plan)
 
     p = sub.add_parser("bench", help="time the grasp math: C++, the Python binding and numpy/SciPy")
     p.add_argument("--repeat", type=int, default=20000, help="calls per timing (default 20000)")

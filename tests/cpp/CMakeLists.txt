@@ -9,3 +9,9 @@ add_executable(ndacatch_core_tests
 )
 target_link_libraries(ndacatch_core_tests PRIVATE ndacatch_core GTest::gtest_main)
 gtest_discover_tests(ndacatch_core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ndacatch_kinematics_tests test_hand_model.cpp test_catch_planner.cpp)
+target_link_libraries(ndacatch_kinematics_tests PRIVATE ndacatch_planning GTest::gtest_main)
+target_compile_definitions(ndacatch_kinematics_tests PRIVATE
+  NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf")
+gtest_discover_tests(ndacatch_kinematics_tests DISCOVERY_TIMEOUT 60)

@@ -20,7 +20,7 @@
   <joint name="finger1_joint1" type="revolute">
     <parent link="palm"/>
     <child link="finger1_knuckle"/>
-    <origin xyz="0 0 -0.045" rpy="0 0.523599 0"/>
+    <origin xyz="0 0 -0.045" rpy="0 0.523598775598 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.5708" upper="1.5708" effort="2.622" velocity="12"/>
   </joint>
@@ -31,11 +31,11 @@
       <inertia ixx="1.5e-06" ixy="0" ixz="0" iyy="1.11e-06" iyz="0" izz="1.11e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.006 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.006 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.012"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.006 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.006 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.012"/></geometry>
     </collision>
   </link>
@@ -53,11 +53,11 @@
       <inertia ixx="1.28e-06" ixy="0" ixz="0" iyy="7.39e-06" iyz="0" izz="7.39e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.0225 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0225 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.045"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.0225 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0225 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.045"/></geometry>
     </collision>
     <visual>
@@ -83,11 +83,11 @@
       <inertia ixx="6.125e-07" ixy="0" ixz="0" iyy="2.85833e-06" iyz="0" izz="2.85833e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.007" length="0.035"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.007" length="0.035"/></geometry>
     </collision>
   </link>
@@ -125,11 +125,11 @@
       <inertia ixx="1.5e-06" ixy="0" ixz="0" iyy="1.11e-06" iyz="0" izz="1.11e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.006 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.006 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.012"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.006 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.006 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.012"/></geometry>
     </collision>
   </link>
@@ -147,11 +147,11 @@
       <inertia ixx="1.28e-06" ixy="0" ixz="0" iyy="1.07233e-05" iyz="0" izz="1.07233e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0.0275 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0275 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.055"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.0275 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0275 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.055"/></geometry>
     </collision>
     <visual>
@@ -177,11 +177,11 @@
       <inertia ixx="6.125e-07" ixy="0" ixz="0" iyy="2.85833e-06" iyz="0" izz="2.85833e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.007" length="0.035"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.007" length="0.035"/></geometry>
     </collision>
   </link>
@@ -219,11 +219,11 @@
       <inertia ixx="1.5e-06" ixy="0" ixz="0" iyy="1.11e-06" iyz="0" izz="1.11e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.006 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.006 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.012"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.006 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.006 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.012"/></geometry>
     </collision>
   </link>
@@ -241,11 +241,11 @@
       <inertia ixx="1.28e-06" ixy="0" ixz="0" iyy="1.07233e-05" iyz="0" izz="1.07233e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0.0275 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0275 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.055"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.0275 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0275 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.055"/></geometry>
     </collision>
     <visual>
@@ -271,11 +271,11 @@
       <inertia ixx="6.125e-07" ixy="0" ixz="0" iyy="2.85833e-06" iyz="0" izz="2.85833e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.007" length="0.035"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.007" length="0.035"/></geometry>
     </collision>
   </link>

@@ -1,0 +1,6 @@
+"""Data shipped with ndacatch: the NDA Hand URDF and (later) scenario files."""
+
+from pathlib import Path
+
+DATA_DIR = Path(__file__).resolve().parent
+NDA_HAND_URDF = DATA_DIR / "nda_hand.urdf"
