@@ -206,10 +206,11 @@ def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: fl
         if not np.all(np.isfinite(a)):
             raise ValueError("primary_angles_deg must be finite")
         o.primary_angles_deg = a.tolist()
-    o.model = ContactModel.__members__[model.upper()] if isinstance(model, str) and model.upper() in \
-        ContactModel.__members__ else model
-    if not isinstance(o.model, ContactModel):
-        raise ValueError(f"unknown contact model {model!r}")
+    if isinstance(model, str) and model.upper() in ContactModel.__members__:
+        model = ContactModel.__members__[model.upper()]
+    if not isinstance(model, ContactModel):
+        raise ValueError(f"unknown contact model {model!r} (expected frictionless, hard_finger or soft_finger)")
+    o.model = model
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, (int, np.integer)) or max_evaluations < 1:
         raise ValueError("max_evaluations must be a positive integer")
     o.max_evaluations = int(max_evaluations)
