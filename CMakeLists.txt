@@ -63,8 +63,8 @@ target_link_libraries(ndacatch_planning PUBLIC ndacatch_kinematics PRIVATE ${NLO
 target_compile_options(ndacatch_planning PRIVATE -Wall -Wextra)
 
 # --- apps ---------------------------------------------------------------------
-add_executable(ndacatch_bench_grasp bench/bench_grasp.cpp)
-target_link_libraries(ndacatch_bench_grasp PRIVATE ndacatch_planning)
+add_executable(ndacatch_bench_core bench/bench_core.cpp)
+target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning)
 
 # --- Python module --------------------------------------------------------------
 if(NDACATCH_BUILD_PYTHON)
@@ -84,7 +84,7 @@ if(NDACATCH_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE ndacatch_planning)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
-  install(TARGETS ndacatch_bench_grasp RUNTIME DESTINATION ndacatch/bin)
+  install(TARGETS ndacatch_bench_core RUNTIME DESTINATION ndacatch/bin)
 endif()
 
 # --- tests ----------------------------------------------------------------------

@@ -120,6 +120,35 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
     if (!std::isfinite(z)) throw std::invalid_argument("z_c values must be finite");
 }
 
+// Maximise sigma from x0 within the box |x_i| <= bound, subject to violation <= 0.
+Eigen::VectorXd run_cobyla(GraspProblem& problem, const Eigen::VectorXd& x0, double bound, int max_evaluations) {
+  const int n = static_cast<int>(x0.size());
+  nlopt::opt opt(nlopt::LN_COBYLA, n);
+  opt.set_lower_bounds(std::vector<double>(n, -bound));
+  opt.set_upper_bounds(std::vector<double>(n, bound));
+  opt.set_maxeval(max_evaluations);
+  opt.set_xtol_abs(1e-6);
+  opt.set_ftol_rel(1e-9);
+  opt.set_initial_step(std::vector<double>(n, bound / 3));
+  using Fn = double (*)(unsigned, const double*, double*, void*);
+  Fn objective = [](unsigned k, const double* x, double*, void* data) {
+    return -static_cast<GraspProblem*>(data)->evaluate(Eigen::Map<const Eigen::VectorXd>(x, k)).sigma;
+  };
+  Fn constraint = [](unsigned k, const double* x, double*, void* data) {
+    return static_cast<GraspProblem*>(data)->evaluate(Eigen::Map<const Eigen::VectorXd>(x, k)).violation;
+  };
+  opt.set_min_objective(objective, &problem);
+  opt.add_inequality_constraint(constraint, &problem, 1e-10);
+  std::vector<double> x(x0.data(), x0.data() + n);
+  double f = 0;
+  try {
+    opt.optimize(x, f);
+  } catch (const std::exception&) {
+    // NLopt signals round-off limits by exceptions; x still holds its best point.
+  }
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+}
+
 }  // namespace
 
 void offset_contact(const Eigen::Vector3d& center, double radius, double phi, double u, double v,
@@ -159,6 +188,7 @@ CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options
   // Warm start from the middle of the joint ranges.
   const Eigen::MatrixX2d L = hand.joint_limits();
   Eigen::VectorXd warm = (L.col(0) + L.col(1)) / 2;
+  Eigen::VectorXd previous_best;
 
   for (double z : o.z_c) {
     CatchCandidate c;
@@ -173,32 +203,21 @@ CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options
     if (c.primary_feasible) c.sigma_primary = primary.sigma;
     else c.reason = "primary grasp: " + primary.reason;
 
+    // COBYLA is local: start it from the primary grasp and from the previous
+    // candidate's optimum (neighbouring heights have similar optima), keep the better.
     Eigen::VectorXd best = Eigen::VectorXd::Zero(n);
     if (bound > 0) {
-      nlopt::opt opt(nlopt::LN_COBYLA, n);
-      opt.set_lower_bounds(std::vector<double>(n, -bound));
-      opt.set_upper_bounds(std::vector<double>(n, bound));
-      opt.set_maxeval(o.max_evaluations);
-      opt.set_xtol_abs(1e-6);
-      opt.set_ftol_rel(1e-9);
-      opt.set_initial_step(std::vector<double>(n, bound / 3));
-      using Fn = double (*)(unsigned, const double*, double*, void*);
-      Fn objective = [](unsigned k, const double* x, double*, void* data) {
-        return -static_cast<GraspProblem*>(data)->evaluate(Eigen::Map<const Eigen::VectorXd>(x, k)).sigma;
-      };
-      Fn constraint = [](unsigned k, const double* x, double*, void* data) {
-        return static_cast<GraspProblem*>(data)->evaluate(Eigen::Map<const Eigen::VectorXd>(x, k)).violation;
-      };
-      opt.set_min_objective(objective, &problem);
-      opt.add_inequality_constraint(constraint, &problem, 1e-10);
-      std::vector<double> x(n, 0.0);
-      double f = 0;
-      try {
-        opt.optimize(x, f);
-      } catch (const std::exception&) {
-        // NLopt signals round-off limits by exceptions; x still holds its best point.
+      std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
+      if (previous_best.size() == n && previous_best.norm() > 0) starts.push_back(previous_best);
+      double best_sigma = -INFINITY;
+      for (const auto& x0 : starts) {
+        const Eigen::VectorXd x = run_cobyla(problem, x0, bound, o.max_evaluations);
+        const Evaluation& e = problem.evaluate(x);
+        if (e.violation <= 0 && e.sigma > best_sigma) {
+          best_sigma = e.sigma;
+          best = x;
+        }
       }
-      best = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
     }
     Evaluation opt_eval = problem.evaluate(best);
     // The optimum must be feasible and no worse than the primary grasp.
@@ -209,6 +228,7 @@ CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options
     if (c.feasible) {
       fill(c, opt_eval);
       warm = opt_eval.q;
+      previous_best = opt_eval.x;
     } else {
       c.reason = "no feasible grasp within the offset bounds: " + opt_eval.reason;
     }

@@ -1,8 +1,10 @@
-"""`ndacatch bench`: per-call timings of the grasp math in C++, through the Python binding,
-and for the plain numpy/SciPy implementation of the same formulas, in one run.
+"""`ndacatch bench`: timings of the core in one run, figures rather than pass/fail.
 
-The grasp is the one of bench/bench_grasp.cpp: three hard contacts 120 degrees apart on a
-31 mm ball, G 6 x 9, J 9 x 9. Figures, not pass/fail: they vary with the machine.
+- the grasp math per call (bench/bench_core.cpp's grasp: three hard contacts 120 degrees
+  apart on a 31 mm ball, G 6 x 9, J 9 x 9) in C++, through the Python binding, and for the
+  plain numpy/SciPy implementation of the same formulas;
+- one NDA Hand Jacobian at a planned grasp (C++ and through the binding);
+- the whole 21-candidate catching-grasp plan on one core (C++ and through the binding).
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ def median_us(fn, number: int, repeat: int = 15) -> float:
 
 
 def cpp_binary() -> Path | None:
-    exe = Path(_core.__file__).parent / "bin" / "ndacatch_bench_grasp"
+    exe = Path(_core.__file__).parent / "bin" / "ndacatch_bench_core"
     return exe if exe.exists() else None
 
 
@@ -43,8 +45,11 @@ def run(calls: int = 20000) -> dict:
     out: dict = {"grasp": "3 hard contacts, G 6x9, J 9x9"}
     exe = cpp_binary()
     if exe is not None:
-        cpp = json.loads(subprocess.run([str(exe), str(calls)], capture_output=True, text=True, check=True).stdout)
-        out["cpp"] = {"manipulability_us": cpp["manipulability_us"], "analyze_grasp_us": cpp["analyze_grasp_us"]}
+        from ndacatch.data import NDA_HAND_URDF  # noqa: PLC0415
+
+        cpp = json.loads(subprocess.run([str(exe), str(calls), str(NDA_HAND_URDF)], capture_output=True, text=True,
+                                        check=True).stdout)
+        out["cpp"] = {k: cpp[k] for k in ("manipulability_us", "analyze_grasp_us", "hand_jacobian_us", "plan_21_s")}
         out["cpp_sigma"] = cpp["sigma"]
     else:
         out["cpp"] = None
@@ -60,6 +65,14 @@ def run(calls: int = 20000) -> dict:
         "analyze_grasp_us": median_us(lambda: ref.analyze_grasp(G, J), n_np),
     }
     out["sigma"] = {"binding": nc.manipulability(G, J).sigma, "numpy": ref.manipulability(G, J)[1]}
+    hand = nc.Hand.nda()
+    t0 = timeit.default_timer()
+    plan = nc.plan_catch_grasps(hand)
+    out["python"]["plan_21_s"] = timeit.default_timer() - t0
+    c = plan.candidates[len(plan.candidates) // 2]
+    out["python"]["hand_jacobian_us"] = median_us(
+        lambda: hand.hand_jacobian(c.q_goal, [0, 1, 2], c.contact_points, c.contact_normals), n_py)
+    out["plan_feasible"] = len(plan.feasible)
     ratios = {}
     for key in ("manipulability_us", "analyze_grasp_us"):
         if out["cpp"]:
@@ -76,6 +89,11 @@ def format_table(r: dict) -> str:
         cpp = r["cpp"][key] if r["cpp"] else float("nan")
         rows.append(f"{label:18}{cpp:>10.2f}us{r['python'][key]:>16.2f}us{r['numpy'][key]:>12.1f}us"
                     f"{r['numpy'][key] / cpp:>11.0f}x")
+    cpp = r["cpp"] or {}
+    rows.append(f"{'hand Jacobian':18}{cpp.get('hand_jacobian_us', float('nan')):>10.2f}us"
+                f"{r['python']['hand_jacobian_us']:>16.2f}us{'':>14}")
+    rows.append(f"{'plan, 21 cand.':18}{cpp.get('plan_21_s', float('nan')):>11.3f}s"
+                f"{r['python']['plan_21_s']:>17.3f}s{'':>14}   ({r['plan_feasible']} of 21 feasible)")
     rows.append("")
     rows.append(f"sigma: binding {r['sigma']['binding']:.10g}, numpy {r['sigma']['numpy']:.10g}"
                 + (f", C++ {r['cpp_sigma']:.10g}" if r["cpp"] else f"  ({r['cpp_missing']})"))

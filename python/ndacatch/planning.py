@@ -173,7 +173,7 @@ def _candidate(c) -> Candidate:
 def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: float = 0.031,
                       offset_limit_deg: float = 15.0, model="hard_finger", primary_angles_deg=None,
                       min_clearance: float = 0.0, standby_open_deg: float = 30.0, ball_speed_x: float = -3.0,
-                      x2: float = 0.15, max_evaluations: int = 600, y_c: float = 0.0) -> Plan:
+                      x2: float = 0.15, max_evaluations: int = 300, y_c: float = 0.0) -> Plan:
     """Plan the catching grasps of seed 000, section IV-B.
 
     hand: a Hand (default: Hand.nda()). z_c: catching heights on line 3 (default -0.020 ... 0.020 m

@@ -28,7 +28,7 @@ struct PlannerOptions {
   double standby_open_deg = 30.0;  // added to every joint 2 in the opening direction
   double ball_speed_x = -3.0;      // v_x of eq. (6) (m/s, toward the hand)
   double x2 = 0.15;                // line 2
-  int max_evaluations = 600;       // per candidate
+  int max_evaluations = 300;       // per COBYLA start (two starts per candidate)
 };
 
 struct CatchCandidate {

@@ -1,5 +1,7 @@
-// Per-call timings of the grasp math in C++ for a three-finger hard-contact
-// grasp (G 6 x 9, J 9 x 9). Prints medians in microseconds as JSON.
+// Per-call timings of the C++ core, printed as one JSON object (medians):
+// the grasp math for a three-finger hard-contact grasp (G 6 x 9, J 9 x 9),
+// one NDA Hand Jacobian at a planned grasp, and the whole 21-candidate plan.
+// Usage: ndacatch_bench_core [calls] [nda_hand.urdf]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,6 +9,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "ndacatch/catch_planner.hpp"
 #include "ndacatch/grasp_matrix.hpp"
 #include "ndacatch/grasp_properties.hpp"
 #include "ndacatch/jacobian.hpp"
@@ -56,7 +59,21 @@ int main(int argc, char** argv) {
   const double t_analyze = median_us([&] { return analyze_grasp(G, J).rank_GJ * 1.0; }, repeat);
   const double t_gm = median_us([&] { return grasp_matrix(P, N, models, Eigen::Vector3d::Zero())(0, 0); }, repeat);
   std::printf("{\"manipulability_us\": %.4f, \"analyze_grasp_us\": %.4f, \"grasp_matrix_us\": %.4f, "
-              "\"sigma\": %.10g}\n",
+              "\"sigma\": %.10g",
               t_manip, t_analyze, t_gm, manipulability(G, J).sigma);
+  if (argc > 2) {
+    const HandModel hand = HandModel::from_urdf_file(argv[2]);
+    const auto t0 = std::chrono::steady_clock::now();
+    const CatchPlan plan = plan_catch_grasps(hand, PlannerOptions{});
+    const double t_plan = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const CatchCandidate& c = plan.candidates[plan.candidates.size() / 2];
+    std::vector<FingerContact> cs;
+    for (int f = 0; f < 3; ++f) cs.push_back({f, c.contact_points.col(f), c.contact_normals.col(f), ContactModel::HardFinger});
+    const double t_hj = median_us([&] { return hand.hand_jacobian(c.q_goal, cs)(0, 0); }, repeat);
+    int feasible = 0;
+    for (const auto& k : plan.candidates) feasible += k.feasible;
+    std::printf(", \"hand_jacobian_us\": %.4f, \"plan_21_s\": %.4f, \"plan_feasible\": %d", t_hj, t_plan, feasible);
+  }
+  std::printf("}\n");
   return 0;
 }
