@@ -62,6 +62,12 @@ target_include_directories(ndacatch_planning SYSTEM PRIVATE ${NLOPT_INCLUDE_DIR}
 target_link_libraries(ndacatch_planning PUBLIC ndacatch_kinematics PRIVATE ${NLOPT_CXX_LIBRARY})
 target_compile_options(ndacatch_planning PRIVATE -Wall -Wextra)
 
+# --- vision: math, OpenCV core + imgproc (Debian's lean pair has no CMake config) ----
+option(NDACATCH_WITH_VISION "Build the camera, renderer and blob tracker" OFF)
+if(NDACATCH_WITH_VISION)
+  include(cmake/vision.cmake)
+endif()
+
 # --- apps ---------------------------------------------------------------------
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
 target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning)
