@@ -62,6 +62,14 @@ target_include_directories(ndacatch_planning SYSTEM PRIVATE ${NLOPT_INCLUDE_DIR}
 target_link_libraries(ndacatch_planning PUBLIC ndacatch_kinematics PRIVATE ${NLOPT_CXX_LIBRARY})
 target_compile_options(ndacatch_planning PRIVATE -Wall -Wextra)
 
+# --- sim: kinematics, Bullet (Debian's double-precision build) -------------------------
+find_package(PkgConfig REQUIRED)
+# The prefix must not be BULLET: a later FindBullet would mix the float and double builds.
+pkg_check_modules(BT64 REQUIRED IMPORTED_TARGET bullet-float64)
+add_library(ndacatch_sim STATIC cpp/src/actuator.cpp cpp/src/table_bounce.cpp cpp/src/world.cpp)
+target_link_libraries(ndacatch_sim PUBLIC ndacatch_kinematics PRIVATE PkgConfig::BT64)
+target_compile_options(ndacatch_sim PRIVATE -Wall -Wextra)
+
 # --- vision: math, OpenCV core + imgproc (Debian's lean pair has no CMake config) ----
 option(NDACATCH_WITH_VISION "Build the camera, renderer and blob tracker" OFF)
 if(NDACATCH_WITH_VISION)
@@ -70,7 +78,7 @@ endif()
 
 # --- apps ---------------------------------------------------------------------
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
-target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning)
+target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning ndacatch_sim)
 
 # --- Python module --------------------------------------------------------------
 if(NDACATCH_BUILD_PYTHON)
@@ -86,8 +94,9 @@ if(NDACATCH_BUILD_PYTHON)
     bindings/bind_manipulability.cpp
     bindings/bind_hand_model.cpp
     bindings/bind_catch_planner.cpp
+    bindings/bind_world.cpp
   )
-  target_link_libraries(_core PRIVATE ndacatch_planning)
+  target_link_libraries(_core PRIVATE ndacatch_planning ndacatch_sim)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
   install(TARGETS ndacatch_bench_core RUNTIME DESTINATION ndacatch/bin)

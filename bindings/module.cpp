@@ -10,6 +10,7 @@ void init_grasp_properties(py::module_& m);
 void init_manipulability(py::module_& m);
 void init_hand_model(py::module_& m);
 void init_catch_planner(py::module_& m);
+void init_world(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "ndacatch C++ core: grasp analysis (seed 001), manipulability (seed 000), the hand model and the catching-grasp planner.";
@@ -21,4 +22,5 @@ PYBIND11_MODULE(_core, m) {
   init_manipulability(m);
   init_hand_model(m);
   init_catch_planner(m);
+  init_world(m);
 }

@@ -15,3 +15,9 @@ target_link_libraries(ndacatch_kinematics_tests PRIVATE ndacatch_planning GTest:
 target_compile_definitions(ndacatch_kinematics_tests PRIVATE
   NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf")
 gtest_discover_tests(ndacatch_kinematics_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ndacatch_sim_tests test_world.cpp)
+target_link_libraries(ndacatch_sim_tests PRIVATE ndacatch_sim GTest::gtest_main)
+target_compile_definitions(ndacatch_sim_tests PRIVATE
+  NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf")
+gtest_discover_tests(ndacatch_sim_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,370 @@
+#include "ndacatch/world.hpp"
+
+#include "ndacatch/table_bounce.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+static_assert(sizeof(btScalar) == 8, "ndacatch needs Bullet's double-precision build (bullet-float64)");
+
+namespace ndacatch {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btQuaternion bt(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+btTransform bt(const Eigen::Isometry3d& T) {
+  return btTransform(bt(Eigen::Matrix3d(T.linear())), bt(Eigen::Vector3d(T.translation())));
+}
+
+void check_finite3(const Eigen::Vector3d& v, const char* name) {
+  if (!v.allFinite()) throw std::invalid_argument(std::string(name) + " contains NaN or infinite values");
+}
+
+void check_options(const WorldOptions& o) {
+  auto pos = [](double v, const char* n) {
+    if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
+  };
+  auto nonneg = [](double v, const char* n) {
+    if (!std::isfinite(v) || v < 0) throw std::invalid_argument(std::string(n) + " must be finite and >= 0");
+  };
+  pos(o.ball.radius, "ball.radius");
+  pos(o.ball.mass, "ball.mass");
+  nonneg(o.ball.restitution, "ball.restitution");
+  nonneg(o.ball.friction, "ball.friction");
+  nonneg(o.ball.rolling_friction, "ball.rolling_friction");
+  nonneg(o.ball.spinning_friction, "ball.spinning_friction");
+  nonneg(o.table.restitution, "table.restitution");
+  nonneg(o.table.friction, "table.friction");
+  if (o.ball.restitution > 1.0 || o.table.restitution > 1.0)
+    throw std::invalid_argument("restitution above 1 would create energy");
+  if (!std::isfinite(o.table.top_z) || !(o.table.x_max > o.table.x_min) || !(o.table.y_half > 0))
+    throw std::invalid_argument("table extents must be finite, x_max > x_min, y_half > 0");
+  pos(o.dt, "dt");
+  check_finite3(o.gravity, "gravity");
+  check_finite3(o.release.position, "release.position");
+  check_finite3(o.release.velocity, "release.velocity");
+  check_finite3(o.release.spin, "release.spin");
+  pos(o.servo.joint1_acceleration, "servo.joint1_acceleration");
+  pos(o.servo.flexion_acceleration, "servo.flexion_acceleration");
+  if (!(o.servo.kp > 0 && o.servo.kp <= 1)) throw std::invalid_argument("servo.kp must be in (0, 1]");
+  nonneg(o.servo.kd, "servo.kd");
+}
+
+btCollisionShape* make_shape(const Primitive& p) {
+  switch (p.kind) {
+    case Primitive::Kind::Sphere: return new btSphereShape(p.radius);
+    case Primitive::Kind::Cylinder: return new btCylinderShapeZ(btVector3(p.radius, p.radius, p.length / 2));
+    case Primitive::Kind::Box: return new btBoxShape(bt(Eigen::Vector3d(p.size / 2)));
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+// Everything Bullet, owned here and destroyed in reverse order.
+struct World::Bullet {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<btMultiBodyJointMotor*> motors;  // owned by `constraints`
+  std::unique_ptr<btMultiBody> hand;
+  std::unique_ptr<btDefaultMotionState> ball_motion;
+  std::unique_ptr<btRigidBody> ball, backdrop;  // the table is analytic (table_bounce.hpp)
+  TableContact table_contact;                   // of the last step
+
+  Bullet() {
+    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+  }
+  ~Bullet() {
+    for (auto& c : constraints) world->removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    if (hand) world->removeMultiBody(hand.get());
+    for (auto* b : {ball.get(), backdrop.get()})
+      if (b) world->removeRigidBody(b);
+  }
+  btCollisionShape* own(btCollisionShape* s) {
+    shapes.emplace_back(s);
+    return s;
+  }
+};
+
+World::World(const HandModel& hand, WorldOptions options) : hand_(hand), options_(std::move(options)) {
+  check_options(options_);
+  if (options_.q_initial.size() == 0) {
+    const Eigen::MatrixX2d L = hand_.joint_limits();
+    options_.q_initial = (L.col(0) + L.col(1)) / 2;
+  }
+  hand_.check_q(options_.q_initial, "q_initial");
+  reset();
+}
+
+World::~World() = default;
+
+void World::build() {
+  bt_ = std::make_unique<Bullet>();
+  auto& w = *bt_->world;
+  w.setGravity(bt(options_.gravity));
+  const auto& links = hand_.links();
+  const int n_links = static_cast<int>(links.size()) - 1;
+
+  // The hand: the root link is the fixed base; links keep their URDF order
+  // (parents first), Bullet link i is HandModel link i + 1. Each Bullet link
+  // frame sits at the link's centre of mass with the URDF link's orientation
+  // (the inertia tensor's diagonal is used: exact for principal-axis links).
+  auto inertia_diag = [](const HandLink& L) { return btVector3(L.inertia(0, 0), L.inertia(1, 1), L.inertia(2, 2)); };
+  bt_->hand = std::make_unique<btMultiBody>(n_links, 0.0, inertia_diag(links[0]), true, false);
+  btMultiBody& mb = *bt_->hand;
+  mb.setBaseWorldTransform(bt(Eigen::Isometry3d(hand_.base() * Eigen::Translation3d(links[0].com))));
+  joint_link_.assign(hand_.n_joints(), -1);
+  for (int l = 1; l <= n_links; ++l) {
+    const HandLink& L = links[l];
+    const HandLink& P = links[L.parent];
+    const btQuaternion rot_parent_to_this = bt(Eigen::Matrix3d(L.origin.linear().transpose()));
+    const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(L.origin.translation() - P.com));
+    const btVector3 pivot_to_com = bt(L.com);
+    if (L.joint >= 0) {
+      mb.setupRevolute(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
+                       parent_com_to_pivot, pivot_to_com, true);
+      joint_link_[L.joint] = l - 1;
+    } else {
+      mb.setupFixed(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, parent_com_to_pivot,
+                    pivot_to_com, true);
+    }
+  }
+  mb.finalizeMultiDof();
+  mb.setCanSleep(false);
+  mb.setHasSelfCollision(false);  // the planner keeps fingers apart; palm-finger contact is not modelled
+  mb.setLinearDamping(0.0);
+  mb.setAngularDamping(0.0);
+  w.addMultiBody(&mb);
+
+  // Colliders: a compound of the link's primitives, placed relative to its COM.
+  for (int l = 0; l <= n_links; ++l) {
+    const HandLink& L = links[l];
+    if (L.collisions.empty()) continue;
+    auto* compound = new btCompoundShape();
+    bt_->own(compound);
+    for (const auto& p : L.collisions)
+      compound->addChildShape(bt(Eigen::Isometry3d(Eigen::Translation3d(-L.com) * p.origin)), bt_->own(make_shape(p)));
+    auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, l - 1);
+    col->setCollisionShape(compound);
+    col->setFriction(options_.ball.friction);
+    col->setRestitution(0.0);
+    col->setUserIndex(l);
+    w.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                         btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    if (l == 0) mb.setBaseCollider(col.get());
+    else mb.getLink(l - 1).m_collider = col.get();
+    bt_->colliders.push_back(std::move(col));
+  }
+
+  // Joint limits and the position servos (velocity motors solved implicitly by
+  // the constraint solver, so small link inertias stay stable at 1 kHz).
+  const auto& joints = hand_.joints();
+  for (int j = 0; j < hand_.n_joints(); ++j) {
+    const int bl = joint_link_[j];
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, bl, joints[j].lower, joints[j].upper);
+    w.addMultiBodyConstraint(limit.get());
+    bt_->constraints.push_back(std::move(limit));
+    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, bl, 0.0, joints[j].effort * options_.dt);
+    bt_->motors.push_back(motor.get());
+    w.addMultiBodyConstraint(motor.get());
+    bt_->constraints.push_back(std::move(motor));
+  }
+  Eigen::VectorXd a_max(hand_.n_joints());
+  for (const auto& F : hand_.fingers())
+    for (std::size_t k = 0; k < F.joints.size(); ++k)
+      a_max(F.joints[k]) = k == 0 ? options_.servo.joint1_acceleration : options_.servo.flexion_acceleration;
+  const Eigen::MatrixX2d L = hand_.joint_limits();
+  reference_ = JointReference(L.col(0), L.col(1), hand_.velocity_limits(), a_max);
+
+  // The backdrop (the table is not a Bullet body: see table_bounce.hpp).
+  auto make_static = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& center, double restitution,
+                         double friction, int id) {
+    btCollisionShape* shape = bt_->own(new btBoxShape(bt(half)));
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+    info.m_startWorldTransform.setOrigin(bt(center));
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setRestitution(restitution);
+    body->setFriction(friction);
+    // No rolling/spinning friction of its own: Bullet combines them as
+    // r_a f_b + f_a r_b, so the ball's own coefficients set the effect.
+    body->setUserIndex(id);
+    w.addRigidBody(body.get());
+    return body;
+  };
+  const TableParams& t = options_.table;
+  bt_->backdrop = make_static(Eigen::Vector3d(1.0, 0.01, 0.6), Eigen::Vector3d(0.4, t.backdrop_y + 0.01, 0.0), 0.5,
+                              0.5, -3);
+
+  // The ball.
+  const BallParams& b = options_.ball;
+  btCollisionShape* sphere = bt_->own(new btSphereShape(b.radius));
+  btVector3 inertia;
+  sphere->calculateLocalInertia(b.mass, inertia);  // solid sphere; 2/3 m r^2 for a thin shell would spin less
+  bt_->ball_motion = std::make_unique<btDefaultMotionState>();
+  btRigidBody::btRigidBodyConstructionInfo info(b.mass, bt_->ball_motion.get(), sphere, inertia);
+  bt_->ball = std::make_unique<btRigidBody>(info);
+  bt_->ball->setRestitution(b.restitution);
+  bt_->ball->setFriction(b.friction);
+  bt_->ball->setRollingFriction(b.rolling_friction);
+  bt_->ball->setSpinningFriction(b.spinning_friction);
+  bt_->ball->setActivationState(DISABLE_DEACTIVATION);
+  bt_->ball->setDamping(0.0, 0.0);
+  bt_->ball->setUserIndex(-1);
+  w.addRigidBody(bt_->ball.get());
+}
+
+void World::reset() {
+  // A fresh Bullet world: contact caches and warm starts would otherwise make
+  // a reset run differ from the first one.
+  build();
+  steps_ = 0;
+  set_hand_state(options_.q_initial);
+  const Release& r = options_.release;
+  set_ball(r.position, r.velocity, r.spin);
+}
+
+void World::step(int n) {
+  if (n < 0) throw std::invalid_argument("step count must be >= 0");
+  for (int s = 0; s < n; ++s) {
+    reference_.step(options_.dt);
+    for (int j = 0; j < hand_.n_joints(); ++j) {
+      auto* m = bt_->motors[j];
+      m->setPositionTarget(reference_.position()(j), options_.servo.kp);
+      m->setVelocityTarget(reference_.velocity()(j), options_.servo.kd);
+    }
+    bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step
+    resolve_table();
+    ++steps_;
+  }
+}
+
+void World::resolve_table() {
+  const TableParams& t = options_.table;
+  const BallParams& b = options_.ball;
+  TableSurface surface;
+  surface.top_z = t.top_z;
+  surface.x_min = t.x_min;
+  surface.x_max = t.x_max;
+  surface.y_half = t.y_half;
+  surface.restitution = b.restitution * t.restitution;  // combined as Bullet does
+  surface.friction = b.friction * t.friction;
+  surface.rolling_friction = b.rolling_friction;
+  surface.spinning_friction = b.spinning_friction;
+  BallState state{ball_position(), ball_velocity(), ball_spin()};
+  bt_->table_contact = resolve_table_contact(state, surface, b.mass, b.radius, options_.dt, -options_.gravity.z());
+  if (bt_->table_contact.touching) set_ball(state.position, state.velocity, state.spin);
+}
+
+void World::set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, const Eigen::Vector3d& spin) {
+  check_finite3(position, "position");
+  check_finite3(velocity, "velocity");
+  check_finite3(spin, "spin");
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(bt(position));
+  btRigidBody& ball = *bt_->ball;
+  ball.setWorldTransform(T);
+  ball.getMotionState()->setWorldTransform(T);
+  ball.setInterpolationWorldTransform(T);
+  ball.setLinearVelocity(bt(velocity));
+  ball.setAngularVelocity(bt(spin));
+  ball.setInterpolationLinearVelocity(bt(velocity));
+  ball.setInterpolationAngularVelocity(bt(spin));
+  ball.clearForces();
+  ball.activate(true);
+}
+
+Eigen::Vector3d World::ball_position() const { return eig(bt_->ball->getWorldTransform().getOrigin()); }
+Eigen::Vector3d World::ball_velocity() const { return eig(bt_->ball->getLinearVelocity()); }
+Eigen::Vector3d World::ball_spin() const { return eig(bt_->ball->getAngularVelocity()); }
+
+Eigen::VectorXd World::q() const {
+  Eigen::VectorXd q(hand_.n_joints());
+  for (int j = 0; j < hand_.n_joints(); ++j) q(j) = bt_->hand->getJointPos(joint_link_[j]);
+  return q;
+}
+
+Eigen::VectorXd World::qd() const {
+  Eigen::VectorXd qd(hand_.n_joints());
+  for (int j = 0; j < hand_.n_joints(); ++j) qd(j) = bt_->hand->getJointVel(joint_link_[j]);
+  return qd;
+}
+
+void World::set_joint_targets(const Eigen::VectorXd& q) { reference_.set_target(q); }
+
+void World::set_hand_state(const Eigen::VectorXd& q) {
+  hand_.check_q(q, "q");
+  btMultiBody& mb = *bt_->hand;
+  for (int j = 0; j < hand_.n_joints(); ++j) {
+    mb.setJointPos(joint_link_[j], q(j));
+    mb.setJointVel(joint_link_[j], 0.0);
+  }
+  reference_.reset(q);
+  // Move the colliders with the links now rather than at the next step.
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  mb.forwardKinematics(scratch_q, scratch_m);
+  mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+}
+
+std::vector<WorldContact> World::contacts() const {
+  std::vector<WorldContact> out;
+  if (bt_->table_contact.touching) {
+    WorldContact c;
+    c.body = "table";
+    c.point = bt_->table_contact.point;
+    c.normal = Eigen::Vector3d::UnitZ();
+    c.normal_force = bt_->table_contact.normal_impulse / options_.dt;
+    out.push_back(c);
+  }
+  const btCollisionObject* ball = bt_->ball.get();
+  const int n = bt_->dispatcher.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = bt_->dispatcher.getManifoldByIndexInternal(i);
+    const bool ball_is_a = m->getBody0() == ball, ball_is_b = m->getBody1() == ball;
+    if (!ball_is_a && !ball_is_b) continue;
+    const btCollisionObject* other = ball_is_a ? m->getBody1() : m->getBody0();
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = m->getContactPoint(k);
+      if (pt.getDistance() > 1e-4) continue;  // speculative points ahead of contact
+      WorldContact c;
+      const int id = other->getUserIndex();
+      if (id >= 0) {
+        c.link = id;
+        c.body = hand_.links()[id].name;
+        c.finger = hand_.links()[id].finger;
+      } else {
+        c.body = "backdrop";
+      }
+      // m_normalWorldOnB points from B toward A; we want it from the other body into the ball.
+      const Eigen::Vector3d nB = eig(pt.m_normalWorldOnB);
+      c.normal = ball_is_a ? nB : Eigen::Vector3d(-nB);
+      c.point = eig(ball_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+      c.normal_force = pt.getAppliedImpulse() / options_.dt;
+      c.depth = std::max(0.0, -static_cast<double>(pt.getDistance()));
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace ndacatch
