@@ -22,7 +22,7 @@ WorldOptions options_from_kwargs(const HandModel& hand, const py::kwargs& kw) {
   static const char* known[] = {"ball_radius", "ball_mass", "ball_restitution", "ball_friction",
                                 "ball_rolling_friction", "ball_spinning_friction", "table_top_z",
                                 "table_restitution", "table_friction", "release_position", "release_velocity",
-                                "release_spin", "dt", "gravity", "q_initial", "servo_kp", "servo_kd",
+                                "release_spin", "dt", "gravity", "q_initial", "servo_bandwidth_hz", "servo_damping_ratio",
                                 "joint1_acceleration", "flexion_acceleration"};
   for (const auto& item : kw) {
     const std::string k = py::str(item.first);
@@ -43,8 +43,8 @@ WorldOptions options_from_kwargs(const HandModel& hand, const py::kwargs& kw) {
   vec3("release_spin", o.release.spin);
   num("dt", o.dt);
   vec3("gravity", o.gravity);
-  num("servo_kp", o.servo.kp);
-  num("servo_kd", o.servo.kd);
+  num("servo_bandwidth_hz", o.servo.bandwidth_hz);
+  num("servo_damping_ratio", o.servo.damping_ratio);
   num("joint1_acceleration", o.servo.joint1_acceleration);
   num("flexion_acceleration", o.servo.flexion_acceleration);
   if (kw.contains("q_initial")) o.q_initial = py_convert::vector(kw["q_initial"], "q_initial", hand.n_joints());
@@ -72,7 +72,7 @@ void init_world(py::module_& m) {
                     "URDF torque and velocity limits. Keyword options: ball_radius, ball_mass, ball_restitution,\n"
                     "ball_friction, ball_rolling_friction, ball_spinning_friction, table_top_z, table_restitution,\n"
                     "table_friction, release_position, release_velocity, release_spin, dt, gravity, q_initial,\n"
-                    "servo_kp, servo_kd, joint1_acceleration, flexion_acceleration.")
+                    "servo_bandwidth_hz, servo_damping_ratio, joint1_acceleration, flexion_acceleration.")
       .def(py::init([](const py::object& hand, const py::kwargs& kw) {
              if (hand.is_none()) {
                const py::object nda = py::module_::import("ndacatch").attr("Hand").attr("nda")();

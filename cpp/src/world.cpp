@@ -6,10 +6,10 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -58,8 +58,11 @@ void check_options(const WorldOptions& o) {
   check_finite3(o.release.spin, "release.spin");
   pos(o.servo.joint1_acceleration, "servo.joint1_acceleration");
   pos(o.servo.flexion_acceleration, "servo.flexion_acceleration");
-  if (!(o.servo.kp > 0 && o.servo.kp <= 1)) throw std::invalid_argument("servo.kp must be in (0, 1]");
-  nonneg(o.servo.kd, "servo.kd");
+  pos(o.servo.bandwidth_hz, "servo.bandwidth_hz");
+  pos(o.servo.damping_ratio, "servo.damping_ratio");
+  if (2.0 * M_PI * o.servo.bandwidth_hz * o.dt > 0.3)
+    // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
+    throw std::invalid_argument("servo.bandwidth_hz too high for dt: needs 2 pi f dt <= 0.3");
 }
 
 btCollisionShape* make_shape(const Primitive& p) {
@@ -69,6 +72,27 @@ btCollisionShape* make_shape(const Primitive& p) {
     case Primitive::Kind::Box: return new btBoxShape(bt(Eigen::Vector3d(p.size / 2)));
   }
   return nullptr;
+}
+
+// The diagonal of the joint-space mass matrix at q: the inertia of everything
+// beyond joint j about its axis. Sets each servo's gains.
+Eigen::VectorXd effective_joint_inertia(const HandModel& hand, const Eigen::VectorXd& q) {
+  const auto T = hand.link_poses(q);
+  const auto& links = hand.links();
+  Eigen::VectorXd I = Eigen::VectorXd::Zero(hand.n_joints());
+  for (int j = 0; j < hand.n_joints(); ++j) {
+    const int jl = hand.joints()[j].link;
+    const Eigen::Vector3d z = T[jl].linear() * links[jl].axis, o = T[jl].translation();
+    for (int l = jl; l < static_cast<int>(links.size()); ++l) {
+      int a = l;  // is l in the subtree of jl?
+      while (a > jl) a = links[a].parent;
+      if (a != jl) continue;
+      const Eigen::Vector3d c = T[l] * links[l].com;
+      const Eigen::Vector3d zl = T[l].linear().transpose() * z;
+      I(j) += links[l].mass * z.cross(c - o).squaredNorm() + zl.dot(links[l].inertia * zl);
+    }
+  }
+  return I;
 }
 
 }  // namespace
@@ -83,7 +107,6 @@ struct World::Bullet {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<btMultiBodyJointMotor*> motors;  // owned by `constraints`
   std::unique_ptr<btMultiBody> hand;
   std::unique_ptr<btDefaultMotionState> ball_motion;
   std::unique_ptr<btRigidBody> ball, backdrop;  // the table is analytic (table_bounce.hpp)
@@ -175,19 +198,14 @@ void World::build() {
     bt_->colliders.push_back(std::move(col));
   }
 
-  // Joint limits and the position servos (velocity motors solved implicitly by
-  // the constraint solver, so small link inertias stay stable at 1 kHz).
+  // Joint limits (constraint rows only when a limit is reached).
   const auto& joints = hand_.joints();
   for (int j = 0; j < hand_.n_joints(); ++j) {
-    const int bl = joint_link_[j];
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, bl, joints[j].lower, joints[j].upper);
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, joint_link_[j], joints[j].lower, joints[j].upper);
     w.addMultiBodyConstraint(limit.get());
     bt_->constraints.push_back(std::move(limit));
-    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, bl, 0.0, joints[j].effort * options_.dt);
-    bt_->motors.push_back(motor.get());
-    w.addMultiBodyConstraint(motor.get());
-    bt_->constraints.push_back(std::move(motor));
   }
+  joint_inertia_ = Eigen::VectorXd::Zero(hand_.n_joints());  // set every step
   Eigen::VectorXd a_max(hand_.n_joints());
   for (const auto& F : hand_.fingers())
     for (std::size_t k = 0; k < F.joints.size(); ++k)
@@ -244,14 +262,24 @@ void World::reset() {
 
 void World::step(int n) {
   if (n < 0) throw std::invalid_argument("step count must be >= 0");
+  btMultiBody& mb = *bt_->hand;
+  const double w = 2.0 * M_PI * options_.servo.bandwidth_hz, zeta = options_.servo.damping_ratio;
+  const auto& joints = hand_.joints();
   for (int s = 0; s < n; ++s) {
+    // The inertia about a joint changes several-fold as a finger curls;
+    // gains from a stale value would make the explicit servo ring or diverge.
+    joint_inertia_ = effective_joint_inertia(hand_, q());
+    const Eigen::VectorXd qd_before = reference_.velocity();
     reference_.step(options_.dt);
+    const Eigen::VectorXd qdd_ref = (reference_.velocity() - qd_before) / options_.dt;
     for (int j = 0; j < hand_.n_joints(); ++j) {
-      auto* m = bt_->motors[j];
-      m->setPositionTarget(reference_.position()(j), options_.servo.kp);
-      m->setVelocityTarget(reference_.velocity()(j), options_.servo.kd);
+      const int bl = joint_link_[j];
+      const double e = reference_.position()(j) - mb.getJointPos(bl);
+      const double de = reference_.velocity()(j) - mb.getJointVel(bl);
+      const double tau = joint_inertia_(j) * (w * w * e + 2.0 * zeta * w * de + qdd_ref(j));
+      mb.addJointTorque(bl, std::clamp(tau, -joints[j].effort, joints[j].effort));
     }
-    bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step
+    bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step; clears the torques
     resolve_table();
     ++steps_;
   }

@@ -118,7 +118,7 @@ TEST(World, ServoStepsMatchTheSeedFigures) {
     if ((w.q() - goal).cwiseAbs().maxCoeff() < 0.5 * M_PI / 180) t_small = w.time() - t0;
   }
   ASSERT_GT(t_small, 0);
-  EXPECT_LT(t_small, 0.025);
+  EXPECT_LT(t_small, 0.03);  // the seed: "less than 0.05 sec"
 }
 
 TEST(World, ContactsNameTheBodies) {

@@ -47,8 +47,11 @@ struct ServoParams {
   // flexion joints are lighter and get there ten times faster.
   double joint1_acceleration = 314.0;  // rad/s^2
   double flexion_acceleration = 3000.0;
-  double kp = 0.3;  // fraction of the position error the motor removes per tick
-  double kd = 1.0;  // weight of the reference velocity
+  // PD torques tau = I (w^2 e + 2 zeta w de + qdd_ref), clamped to the URDF
+  // effort, with I each joint's effective inertia: the same bandwidth for
+  // every joint, and w dt small enough for explicit 1 kHz integration.
+  double bandwidth_hz = 40.0;
+  double damping_ratio = 1.0;
 };
 
 struct WorldOptions {
@@ -108,6 +111,7 @@ class World {
   std::unique_ptr<Bullet> bt_;
   JointReference reference_;
   std::vector<int> joint_link_;  // bullet link index of each hand joint
+  Eigen::VectorXd joint_inertia_;  // effective inertia about each joint axis (kg m^2)
   long steps_ = 0;
 };
 
