@@ -71,10 +71,23 @@ target_link_libraries(ndacatch_sim PUBLIC ndacatch_kinematics PRIVATE PkgConfig:
 target_compile_options(ndacatch_sim PRIVATE -Wall -Wextra)
 
 # --- vision: math, OpenCV core + imgproc (Debian's lean pair has no CMake config) ----
-option(NDACATCH_WITH_VISION "Build the camera, renderer and blob tracker" OFF)
-if(NDACATCH_WITH_VISION)
-  include(cmake/vision.cmake)
+include(cmake/vision.cmake)
+
+# --- control + trial: everything above, toml++ for scenarios ---------------------------
+find_package(tomlplusplus 3 CONFIG QUIET)
+if(NOT tomlplusplus_FOUND)
+  pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+  add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
 endif()
+add_library(ndacatch_trial STATIC
+  cpp/src/scenario.cpp
+  cpp/src/phase_controller.cpp
+  cpp/src/world_scene.cpp
+  cpp/src/trial.cpp
+)
+target_link_libraries(ndacatch_trial PUBLIC ndacatch_planning ndacatch_sim ndacatch_vision
+                      PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(ndacatch_trial PRIVATE -Wall -Wextra)
 
 # --- apps ---------------------------------------------------------------------
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
@@ -95,8 +108,10 @@ if(NDACATCH_BUILD_PYTHON)
     bindings/bind_hand_model.cpp
     bindings/bind_catch_planner.cpp
     bindings/bind_world.cpp
+    bindings/bind_vision.cpp
+    bindings/bind_trial.cpp
   )
-  target_link_libraries(_core PRIVATE ndacatch_planning ndacatch_sim)
+  target_link_libraries(_core PRIVATE ndacatch_trial)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
   install(TARGETS ndacatch_bench_core RUNTIME DESTINATION ndacatch/bin)

@@ -11,6 +11,8 @@ void init_manipulability(py::module_& m);
 void init_hand_model(py::module_& m);
 void init_catch_planner(py::module_& m);
 void init_world(py::module_& m);
+void init_vision(py::module_& m);
+void init_trial(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "ndacatch C++ core: grasp analysis (seed 001), manipulability (seed 000), the hand model and the catching-grasp planner.";
@@ -23,4 +25,6 @@ PYBIND11_MODULE(_core, m) {
   init_hand_model(m);
   init_catch_planner(m);
   init_world(m);
+  init_vision(m);
+  init_trial(m);
 }

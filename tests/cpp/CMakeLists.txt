@@ -21,3 +21,14 @@ target_link_libraries(ndacatch_sim_tests PRIVATE ndacatch_sim GTest::gtest_main)
 target_compile_definitions(ndacatch_sim_tests PRIVATE
   NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf")
 gtest_discover_tests(ndacatch_sim_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ndacatch_vision_tests test_vision.cpp)
+target_link_libraries(ndacatch_vision_tests PRIVATE ndacatch_vision GTest::gtest_main)
+gtest_discover_tests(ndacatch_vision_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ndacatch_trial_tests test_trial.cpp)
+target_link_libraries(ndacatch_trial_tests PRIVATE ndacatch_trial GTest::gtest_main)
+target_compile_definitions(ndacatch_trial_tests PRIVATE
+  NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf"
+  PAPER_TOML="${PROJECT_SOURCE_DIR}/python/ndacatch/data/scenarios/paper.toml")
+gtest_discover_tests(ndacatch_trial_tests DISCOVERY_TIMEOUT 120)

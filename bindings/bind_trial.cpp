@@ -1,0 +1,99 @@
+#include <pybind11/stl.h>
+
+#include "convert.hpp"
+#include "ndacatch/phase_controller.hpp"
+#include "ndacatch/scenario.hpp"
+#include "ndacatch/trial.hpp"
+
+namespace py = pybind11;
+using namespace ndacatch;
+
+void init_trial(py::module_& m) {
+  py::class_<Scenario>(m, "Scenario",
+                       "A catching scenario read from TOML (see python/ndacatch/data/scenarios/paper.toml).")
+      .def_readonly("name", &Scenario::name)
+      .def_readonly("mode", &Scenario::mode)
+      .def_readonly("hand_urdf", &Scenario::hand_urdf)
+      .def_readonly("duration", &Scenario::duration)
+      .def_readonly("planner", &Scenario::planner, "PlannerOptions of the catching grasps.")
+      .def_property_readonly("lines", [](const Scenario& s) {
+        return py::make_tuple(s.control.x1, s.control.x2, s.planner.x_c);
+      }, "(x1, x2, x3) in m.")
+      .def_property_readonly("ball_radius", [](const Scenario& s) { return s.world.ball.radius; })
+      .def_property_readonly("table_top_z", [](const Scenario& s) { return s.world.table.top_z; })
+      .def_property_readonly("release", [](const Scenario& s) {
+        return py::make_tuple(s.world.release.position, s.world.release.velocity, s.world.release.spin);
+      }, "(position, velocity, spin) of the ball at t = 0.")
+      .def_property_readonly("camera", [](const Scenario& s) {
+        py::dict d;
+        d["width"] = s.camera.width;
+        d["height"] = s.camera.height;
+        d["rate_hz"] = s.camera.rate_hz;
+        d["noise_std"] = s.camera.noise_std;
+        d["exposure"] = s.camera.exposure;
+        return d;
+      })
+      .def_property_readonly("control", [](const Scenario& s) {
+        py::dict d;
+        d["rate_hz"] = s.control.rate_hz;
+        d["latency_ticks"] = s.control.latency_ticks;
+        d["preshape_open_deg"] = s.control.preshape_open_deg;
+        d["close_lead"] = s.control.close_lead;
+        d["squeeze_deg"] = s.control.squeeze_deg;
+        d["hold_time"] = s.control.hold_time;
+        return d;
+      })
+      .def("__repr__", [](const Scenario& s) { return "Scenario('" + s.name + "', mode='" + s.mode + "')"; });
+
+  m.def("_load_scenario_file", &load_scenario_file, py::arg("path"));
+  m.def("_load_scenario_string", &load_scenario_string, py::arg("text"), py::arg("source") = "<string>");
+
+  py::class_<TrialResult>(m, "TrialResult", "The result of one catching trial (see ndacatch.run_trial).")
+      .def_readonly("outcome", &TrialResult::outcome,
+                    "'caught', 'missed', 'bounced_off', 'dropped', 'late' or 'lost_track'.")
+      .def_readonly("detail", &TrialResult::detail)
+      .def_readonly("seed", &TrialResult::seed)
+      .def_readonly("t_line1", &TrialResult::t_line1)
+      .def_readonly("t_line2", &TrialResult::t_line2)
+      .def_readonly("t_contact", &TrialResult::t_contact)
+      .def_readonly("t_close", &TrialResult::t_close)
+      .def_readonly("t_arrival", &TrialResult::t_arrival, "Arrival at line 3 predicted at line 2.")
+      .def_readonly("z1", &TrialResult::z1)
+      .def_readonly("z2", &TrialResult::z2)
+      .def_readonly("candidate", &TrialResult::candidate)
+      .def_readonly("candidate_line1", &TrialResult::candidate_line1)
+      .def_readonly("sigma_planned", &TrialResult::sigma_planned)
+      .def_readonly("sigma_achieved", &TrialResult::sigma_achieved)
+      .def_readonly("catch_point", &TrialResult::catch_point)
+      .def_readonly("fingers_holding", &TrialResult::fingers_holding)
+      .def_readonly("duration", &TrialResult::duration)
+      .def_property_readonly("t", [](const TrialResult& r) { return r.log.t; }, "1 kHz log: time (s).")
+      .def_property_readonly("ball_true", [](const TrialResult& r) { return r.log.ball_true; })
+      .def_property_readonly("ball_measured", [](const TrialResult& r) { return r.log.ball_measured; },
+                             "The tracker's estimate on y = 0 (NaN while lost).")
+      .def_property_readonly("confidence", [](const TrialResult& r) { return r.log.confidence; })
+      .def_property_readonly("q", [](const TrialResult& r) { return r.log.q; })
+      .def_property_readonly("q_target", [](const TrialResult& r) { return r.log.q_target; })
+      .def_property_readonly("phase", [](const TrialResult& r) { return r.log.phase; },
+                             "0 standby, 1 pre-shape, 2 catching, 3 holding.")
+      .def_property_readonly("stage_times_us", [](const TrialResult& r) {
+        py::dict d;
+        d["physics"] = r.times.physics;
+        d["render"] = r.times.render;
+        d["track"] = r.times.track;
+        d["control"] = r.times.control;
+        return d;
+      });
+
+  m.def(
+      "_run_trial",
+      [](const Scenario& s, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed, bool log,
+         bool time_stages) {
+        TrialOptions o;
+        o.log = log;
+        o.time_stages = time_stages;
+        return run_trial(s, hand, plan, seed, o);
+      },
+      py::arg("scenario"), py::arg("hand"), py::arg("plan"), py::arg("seed"), py::arg("log") = true,
+      py::arg("time_stages") = false, py::call_guard<py::gil_scoped_release>());
+}

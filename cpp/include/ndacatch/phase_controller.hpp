@@ -1,0 +1,72 @@
+// The three-phase catching controller of seed 000, section III-A, driven by
+// camera measurements only.
+//
+// Standby: hold the standby configuration until the measured ball crosses
+// line 1. There the measured height z1 picks the nearest candidate (clamped to
+// the candidates' range) and the hand pre-shapes toward its theta_goal, with
+// joints 2 and 3 held `preshape_open_deg` open so the ball can fly in. At line
+// 2 the measured z2 re-picks the candidate and the hand re-targets. Closing is
+// timed by the predicted arrival at line 3: the arrival time comes from the
+// measured horizontal velocity (a least-squares line through the recent
+// measurements) at line 2; `close_lead` before it the targets become
+// theta_goal, and at the arrival they move `squeeze_deg` beyond it on joints
+// 2 and 3, so the servos press the planned contacts with up to their torque
+// limit. After line 2 no measurement is needed: the fingers hide the ball.
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <string>
+
+#include "ndacatch/catch_planner.hpp"
+#include "ndacatch/hand_model.hpp"
+#include "ndacatch/scenario.hpp"
+
+namespace ndacatch {
+
+enum class Phase { Standby = 0, Preshape = 1, Catching = 2, Holding = 3 };
+const char* phase_name(Phase p);
+
+struct BallObservation {
+  bool found = false;
+  double t = 0.0;                                      // time of the frame (s)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world estimate (m)
+};
+
+struct ControllerEvents {
+  double t_line1 = NAN, t_line2 = NAN, t_close = NAN, t_squeeze = NAN;
+  double z1 = NAN, z2 = NAN;
+  double vx_line2 = NAN;          // measured horizontal velocity at line 2 (m/s)
+  double t_arrival = NAN;         // predicted arrival at line 3 (s)
+  int candidate_line1 = -1, candidate = -1;
+};
+
+class PhaseController {
+ public:
+  PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings);
+
+  // One tick: the newest measurement in, the joint targets out.
+  const Eigen::VectorXd& update(const BallObservation& m);
+  void reset();
+
+  Phase phase() const { return phase_; }
+  const ControllerEvents& events() const { return events_; }
+  const Eigen::VectorXd& targets() const { return targets_; }
+  // The configuration the hand is meant to have reached before the ball arrives.
+  const Eigen::VectorXd& preshape() const { return preshape_; }
+
+ private:
+  int nearest_candidate(double z) const;
+  Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
+  double velocity_x() const;
+
+  const CatchPlan& plan_;
+  const HandModel& hand_;
+  ControlSettings s_;
+  Phase phase_ = Phase::Standby;
+  ControllerEvents events_;
+  Eigen::VectorXd targets_, preshape_;
+  std::deque<BallObservation> recent_;  // found measurements, newest last
+};
+
+}  // namespace ndacatch

@@ -1,0 +1,59 @@
+// A catching scenario: the world, the camera, the lines, the controller and
+// the planner settings of one experiment, read from TOML. One parser serves
+// the C++ app and Python, so both reject the same bad files the same way.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ndacatch/catch_planner.hpp"
+#include "ndacatch/world.hpp"
+
+namespace ndacatch {
+
+// A box that only the cameras see (an obstacle in the view), for occlusion tests.
+struct Occluder {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);
+  double gray = 40;
+};
+
+struct CameraSettings {
+  std::vector<Occluder> occluders;
+  int width = 256, height = 256;
+  double rate_hz = 1000.0;   // one frame per control tick at 1 kHz
+  double noise_std = 2.0;    // gray levels
+  double exposure = 0.0;     // s of motion blur (0: none)
+};
+
+struct ControlSettings {
+  double rate_hz = 1000.0;
+  int latency_ticks = 1;          // frame -> command
+  double x1 = 0.33, x2 = 0.15;    // lines 1 and 2 (m); line 3 is the planner's x_c
+  double preshape_open_deg = 12.0;  // the pre-shape opens joints 2 and 3 this much from theta_goal
+  double close_lead = 0.010;      // s: start closing this long before the predicted arrival
+  double squeeze_deg = 10.0;      // holding: joints 2 and 3 beyond theta_goal
+  double hold_time = 0.5;         // s after first contact that "caught" is judged on
+};
+
+struct Scenario {
+  std::string name = "paper";
+  std::string mode = "paper";   // "paper" (the seed's strategy); "predictive" comes later
+  std::string hand_urdf;        // empty: the built-in NDA Hand
+  WorldOptions world;
+  CameraSettings camera;
+  ControlSettings control;
+  PlannerOptions planner;
+  double duration = 1.2;        // s of simulated time per trial
+};
+
+// Throws std::invalid_argument naming the key for unknown keys, wrong types
+// and impossible values; the file's path and line for TOML syntax errors.
+Scenario load_scenario_file(const std::string& path);
+Scenario load_scenario_string(const std::string& toml, const std::string& source = "<string>");
+
+// Checks the values of a scenario built in code (the loader calls it too).
+void validate(const Scenario& s);
+
+}  // namespace ndacatch

@@ -1,0 +1,71 @@
+// One catching trial at 1 kHz: world -> renderer -> image -> tracker ->
+// estimate -> controller -> joint targets -> world, and a referee that reads
+// the true state to name the outcome.
+//
+// Outcomes (judged on the true state; the controller never sees it):
+// - caught: at t_contact + hold_time the ball touches at least two fingers,
+//   the thumb among them, and it has not touched the table since t_contact;
+// - dropped: after touching the hand the ball touched the table (or fell
+//   10 cm below its height at first contact) before that;
+// - bounced_off: the ball was between two fingers (touching both) at some
+//   time, then got 0.1 m away from its position at first contact (and did
+//   not fall onto the table first);
+// - late: the first contact came before the hand had formed its pre-shape
+//   (a joint more than 0.1 rad from the pre-shape target, or the controller
+//   still before line 2), and the ball was not caught;
+// - lost_track: the tracker lost the ball before the controller could take
+//   its line-2 decision (no z2) while the ball did cross line 2, and it was
+//   not caught;
+// - missed: the ball never was between two fingers: it flew past, or only
+//   glanced off one finger or the palm and flew on.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ndacatch/catch_planner.hpp"
+#include "ndacatch/hand_model.hpp"
+#include "ndacatch/scenario.hpp"
+
+namespace ndacatch {
+
+struct TrialLog {
+  Eigen::VectorXd t;               // N
+  Eigen::MatrixX3d ball_true;      // N x 3
+  Eigen::MatrixX3d ball_measured;  // N x 3, NaN where the tracker had no ball
+  Eigen::VectorXd confidence;      // N
+  Eigen::MatrixXd q, q_target;     // N x n_joints
+  Eigen::VectorXi phase;           // N, Phase values
+};
+
+struct StageTimes {  // per tick, microseconds
+  std::vector<double> physics, render, track, control;
+};
+
+struct TrialResult {
+  std::string outcome = "missed";
+  std::string detail;
+  std::uint64_t seed = 0;
+  double t_line1 = NAN, t_line2 = NAN, t_contact = NAN, t_close = NAN, t_arrival = NAN;
+  double z1 = NAN, z2 = NAN;
+  int candidate = -1, candidate_line1 = -1;
+  double sigma_planned = NAN, sigma_achieved = NAN;
+  Eigen::Vector3d catch_point = Eigen::Vector3d::Constant(NAN);
+  std::vector<int> fingers_holding;  // at the judging time
+  double duration = 0.0;             // simulated seconds
+  TrialLog log;
+  StageTimes times;
+};
+
+struct TrialOptions {
+  bool log = true;          // keep the 1 kHz logs
+  bool time_stages = false;  // measure each stage per tick
+};
+
+// The plan must come from plan_catch_grasps(hand, scenario.planner).
+TrialResult run_trial(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
+                      const TrialOptions& options = {});
+
+}  // namespace ndacatch

@@ -1,0 +1,39 @@
+// What the cameras see: the world's bodies as render primitives. The ball is
+// bright (a white rubber ball under the seed's lighting), the hand, the table
+// and the backdrop darker, so a threshold separates the ball.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ndacatch/hand_model.hpp"
+#include "ndacatch/render.hpp"
+#include "ndacatch/world.hpp"
+
+namespace ndacatch {
+
+struct SceneColors {
+  double ball = 235, hand = 70, palm = 55, table = 45, backdrop = 25;
+};
+
+// The scene with the hand at q and the ball at `ball` (moving at
+// `ball_velocity`, for exposure blur). The hand counts as static for the
+// renderer's cache, so callers re-render it only when q moved (see
+// HandPoseCache); the ball is dynamic.
+Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& ball,
+                 const Eigen::Vector3d& ball_velocity, const WorldOptions& world, const SceneColors& colors = {},
+                 const std::vector<Box>& extra_boxes = {});
+
+// Holds the hand pose used for rendering until the real one moved by more
+// than `tolerance` rad on some joint (1e-3 rad at 0.1 m is 0.1 mm, far below a
+// pixel), so a hand holding still does not invalidate the static cache.
+class HandPoseCache {
+ public:
+  explicit HandPoseCache(double tolerance = 1e-3) : tolerance_(tolerance) {}
+  const Eigen::VectorXd& update(const Eigen::VectorXd& q);
+
+ private:
+  double tolerance_;
+  Eigen::VectorXd q_;
+};
+
+}  // namespace ndacatch

@@ -1,0 +1,127 @@
+#include "ndacatch/phase_controller.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ndacatch {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+constexpr std::size_t kVelocityWindow = 12;  // measurements in the velocity fit (12 ms at 1 kHz)
+}  // namespace
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::Standby: return "standby";
+    case Phase::Preshape: return "preshape";
+    case Phase::Catching: return "catching";
+    case Phase::Holding: return "holding";
+  }
+  return "?";
+}
+
+PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings)
+    : plan_(plan), hand_(hand), s_(settings) {
+  bool any = false;
+  for (const auto& c : plan.candidates) any |= c.feasible;
+  if (!any) throw std::invalid_argument("the plan has no feasible catching candidate");
+  if (plan.q_standby.size() != hand.n_joints()) throw std::invalid_argument("the plan does not fit the hand");
+  reset();
+}
+
+void PhaseController::reset() {
+  phase_ = Phase::Standby;
+  events_ = ControllerEvents{};
+  targets_ = plan_.q_standby;
+  preshape_ = plan_.q_standby;
+  recent_.clear();
+}
+
+int PhaseController::nearest_candidate(double z) const {
+  int best = -1;
+  double d_best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(plan_.candidates.size()); ++i) {
+    if (!plan_.candidates[i].feasible) continue;
+    const double d = std::abs(plan_.candidates[i].z_c - z);  // beyond the range: the end candidate
+    if (d < d_best) {
+      d_best = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+Eigen::VectorXd PhaseController::opened(const Eigen::VectorXd& q, double rad) const {
+  Eigen::VectorXd out = q;
+  for (const auto& F : hand_.fingers())
+    for (std::size_t k = 1; k < F.joints.size(); ++k) out(F.joints[k]) -= rad;  // positive closes
+  const Eigen::MatrixX2d L = hand_.joint_limits();
+  return out.cwiseMax(L.col(0)).cwiseMin(L.col(1));
+}
+
+double PhaseController::velocity_x() const {
+  // Least-squares slope of x(t) over the recent measurements.
+  const double n = static_cast<double>(recent_.size());
+  if (n < 2) return NAN;
+  double st = 0, sx = 0, stt = 0, stx = 0;
+  for (const auto& m : recent_) {
+    st += m.t;
+    sx += m.position.x();
+    stt += m.t * m.t;
+    stx += m.t * m.position.x();
+  }
+  const double den = n * stt - st * st;
+  return den > 0 ? (n * stx - st * sx) / den : NAN;
+}
+
+const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
+  if (m.found) {
+    if (!m.position.allFinite()) throw std::invalid_argument("measurement position is not finite");
+    recent_.push_back(m);
+    if (recent_.size() > kVelocityWindow) recent_.pop_front();
+  }
+  const double vx = velocity_x();
+  const bool approaching = std::isfinite(vx) && vx < 0;
+  const double x = m.position.x(), z = m.position.z();
+  switch (phase_) {
+    case Phase::Standby:
+      if (m.found && approaching && x <= s_.x1) {
+        events_.t_line1 = m.t;
+        events_.z1 = z;
+        events_.candidate_line1 = events_.candidate = nearest_candidate(z);
+        preshape_ = opened(plan_.candidates[events_.candidate].q_goal, s_.preshape_open_deg * kDeg);
+        targets_ = preshape_;
+        phase_ = Phase::Preshape;
+      }
+      break;
+    case Phase::Preshape:
+      if (m.found && x <= s_.x2) {
+        events_.t_line2 = m.t;
+        events_.z2 = z;
+        events_.candidate = nearest_candidate(z);
+        events_.vx_line2 = vx;
+        events_.t_arrival = approaching ? m.t + (x - plan_.x3) / -vx : m.t;
+        preshape_ = opened(plan_.candidates[events_.candidate].q_goal, s_.preshape_open_deg * kDeg);
+        targets_ = preshape_;
+        phase_ = Phase::Catching;
+      }
+      break;
+    case Phase::Catching:
+      if (std::isnan(events_.t_close) && m.t >= events_.t_arrival - s_.close_lead) {
+        events_.t_close = m.t;
+        targets_ = plan_.candidates[events_.candidate].q_goal;
+      }
+      if (m.t >= events_.t_arrival) {
+        events_.t_squeeze = m.t;
+        targets_ = opened(plan_.candidates[events_.candidate].q_goal, -s_.squeeze_deg * kDeg);
+        phase_ = Phase::Holding;
+      }
+      break;
+    case Phase::Holding:
+      break;
+  }
+  return targets_;
+}
+
+}  // namespace ndacatch

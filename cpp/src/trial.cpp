@@ -1,0 +1,221 @@
+#include "ndacatch/trial.hpp"
+
+#include <chrono>
+#include <deque>
+#include <random>
+#include <set>
+
+#include "ndacatch/blob_tracker.hpp"
+#include "ndacatch/camera.hpp"
+#include "ndacatch/grasp_matrix.hpp"
+#include "ndacatch/manipulability.hpp"
+#include "ndacatch/phase_controller.hpp"
+#include "ndacatch/render.hpp"
+#include "ndacatch/world.hpp"
+#include "ndacatch/world_scene.hpp"
+
+namespace ndacatch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double us_since(Clock::time_point a) { return std::chrono::duration<double, std::micro>(Clock::now() - a).count(); }
+
+// sigma of the grasp the hand actually holds: one hard-finger contact per
+// touching finger (the mean of its contact points), G about the ball's centre.
+double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
+                      const std::vector<WorldContact>& contacts) {
+  std::vector<FingerContact> fc;
+  for (int f = 0; f < hand.n_fingers(); ++f) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+    int k = 0;
+    for (const auto& c : contacts)
+      if (c.finger == f) {
+        p += c.point;
+        n += c.normal;
+        ++k;
+      }
+    if (k == 0 || n.norm() < 1e-9) continue;
+    fc.push_back({f, p / k, n.normalized(), ContactModel::HardFinger});
+  }
+  if (fc.empty()) return NAN;
+  Eigen::MatrixXd P(fc.size(), 3), N(fc.size(), 3);
+  for (std::size_t i = 0; i < fc.size(); ++i) {
+    P.row(i) = fc[i].point.transpose();
+    N.row(i) = fc[i].normal.transpose();
+  }
+  try {
+    const Eigen::MatrixXd G = grasp_matrix(P, N, std::vector<ContactModel>(fc.size(), ContactModel::HardFinger), center);
+    return manipulability(G, hand.hand_jacobian(q, fc)).sigma;
+  } catch (const std::invalid_argument&) {
+    return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
+  }
+}
+
+}  // namespace
+
+TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
+                      const TrialOptions& opt) {
+  validate(sc);
+  WorldOptions wo = sc.world;
+  wo.q_initial = plan.q_standby;
+  World world(hand, wo);
+  const Camera camera = Camera::high_speed_default(sc.camera.width, sc.camera.height);
+  Renderer renderer(camera);
+  BlobTrackerOptions bo;
+  bo.ball_radius = sc.world.ball.radius;
+  BlobTracker tracker(camera, bo);
+  PhaseController controller(plan, hand, sc.control);
+  std::mt19937_64 rng(seed);
+  RenderOptions ro;
+  ro.noise_std = sc.camera.noise_std;
+  ro.rng = &rng;
+  ro.exposure = sc.camera.exposure;
+  std::vector<std::uint8_t> image(renderer.image_size());
+  HandPoseCache pose_cache;
+  std::vector<Box> occluders;
+  for (const auto& o : sc.camera.occluders) {
+    Box b;
+    b.pose = Eigen::Isometry3d(Eigen::Translation3d(o.center));
+    b.size = o.size;
+    b.color = Eigen::Vector3d::Constant(o.gray);
+    b.id = 4;
+    occluders.push_back(b);
+  }
+
+  const double dt = sc.world.dt;
+  const int n = static_cast<int>(std::lround(sc.duration / dt));
+  TrialResult r;
+  r.seed = seed;
+  if (opt.log) {
+    r.log.t.resize(n);
+    r.log.ball_true.resize(n, 3);
+    r.log.ball_measured.resize(n, 3);
+    r.log.confidence.resize(n);
+    r.log.q.resize(n, hand.n_joints());
+    r.log.q_target.resize(n, hand.n_joints());
+    r.log.phase.resize(n);
+  }
+  std::deque<Eigen::VectorXd> pending;  // commands waiting out the latency
+  for (int i = 0; i < sc.control.latency_ticks; ++i) pending.push_back(plan.q_standby);
+
+  // Referee state.
+  bool contact = false, crossed_line2 = false, between_fingers = false;
+  Eigen::Vector3d p_contact = Eigen::Vector3d::Zero();
+  double t_judge = INFINITY;
+  bool decided = false;
+  bool late_at_contact = false;
+
+  int tick = 0;
+  for (; tick < n && !decided; ++tick) {
+    auto t0 = Clock::now();
+    world.step();
+    const double t = world.time();
+    if (opt.time_stages) r.times.physics.push_back(us_since(t0));
+
+    t0 = Clock::now();
+    const Eigen::Vector3d ball = world.ball_position();
+    const Scene scene = make_scene(hand, pose_cache.update(world.q()), ball, world.ball_velocity(), wo, {}, occluders);
+    renderer.render(scene, image.data(), image.size(), ro);
+    if (opt.time_stages) r.times.render.push_back(us_since(t0));
+
+    t0 = Clock::now();
+    const BallMeasurement m = tracker.update(image.data(), camera.width(), camera.height());
+    if (opt.time_stages) r.times.track.push_back(us_since(t0));
+
+    t0 = Clock::now();
+    BallObservation obs;
+    obs.t = t;
+    obs.found = m.found && m.world.has_value();
+    if (obs.found) obs.position = *m.world;
+    pending.push_back(controller.update(obs));
+    world.set_joint_targets(pending.front());  // the command of `latency_ticks` frames ago
+    pending.pop_front();
+    if (opt.time_stages) r.times.control.push_back(us_since(t0));
+
+    if (opt.log) {
+      r.log.t(tick) = t;
+      r.log.ball_true.row(tick) = ball.transpose();
+      r.log.ball_measured.row(tick) = obs.found ? Eigen::RowVector3d(obs.position.transpose())
+                                                : Eigen::RowVector3d::Constant(NAN);
+      r.log.confidence(tick) = m.confidence;
+      r.log.q.row(tick) = world.q().transpose();
+      r.log.q_target.row(tick) = world.reference().target().transpose();
+      r.log.phase(tick) = static_cast<int>(controller.phase());
+    }
+
+    // Referee.
+    if (ball.x() <= sc.control.x2) crossed_line2 = true;
+    const auto contacts = world.contacts();
+    std::set<int> fingers;
+    bool hand_touch = false, table_touch = false;
+    for (const auto& c : contacts) {
+      if (c.link >= 0) hand_touch = true;
+      if (c.finger >= 0) fingers.insert(c.finger);
+      if (c.body == "table") table_touch = true;
+    }
+    if (!contact && hand_touch) {
+      contact = true;
+      r.t_contact = t;
+      p_contact = ball;
+      t_judge = t + sc.control.hold_time;
+      const double err = (world.q() - controller.preshape()).cwiseAbs().maxCoeff();
+      late_at_contact = controller.phase() < Phase::Catching || err > 0.1;
+    }
+    if (fingers.size() >= 2) between_fingers = true;
+    if (contact) {
+      if (table_touch || ball.z() < p_contact.z() - 0.1) {
+        r.outcome = "dropped";
+        decided = true;
+      } else if ((ball - p_contact).norm() > 0.1) {
+        r.outcome = between_fingers ? "bounced_off" : "missed";  // a glancing touch of one finger is a miss
+        decided = true;
+      } else if (t >= t_judge) {
+        const bool thumb = fingers.count(0) > 0;
+        r.fingers_holding.assign(fingers.begin(), fingers.end());
+        r.catch_point = ball;
+        if (thumb && fingers.size() >= 2) {
+          r.outcome = "caught";
+          r.sigma_achieved = achieved_sigma(hand, world.q(), ball, contacts);
+        } else {
+          r.outcome = fingers.empty() ? "bounced_off" : "dropped";
+          r.detail = "not held by two fingers with the thumb at t_contact + hold_time";
+        }
+        decided = true;
+      }
+    }
+  }
+  const ControllerEvents& e = controller.events();
+  if (r.outcome != "caught") {
+    if (std::isnan(e.z2) && crossed_line2) {
+      r.outcome = "lost_track";
+      r.detail = std::isnan(e.z1) ? "no measurement at line 1" : "no measurement at line 2";
+    } else if (contact && late_at_contact) {
+      r.outcome = "late";
+      r.detail = "first contact before the pre-shape was formed";
+    } else if (!contact || !between_fingers) {
+      if (r.outcome != "dropped") r.outcome = "missed";
+    }
+  }
+  r.t_line1 = e.t_line1;
+  r.t_line2 = e.t_line2;
+  r.t_close = e.t_close;
+  r.t_arrival = e.t_arrival;
+  r.z1 = e.z1;
+  r.z2 = e.z2;
+  r.candidate = e.candidate;
+  r.candidate_line1 = e.candidate_line1;
+  if (r.candidate >= 0) r.sigma_planned = plan.candidates[r.candidate].sigma;
+  r.duration = tick * dt;
+  if (opt.log) {  // trim to the ticks run
+    r.log.t.conservativeResize(tick);
+    r.log.ball_true.conservativeResize(tick, 3);
+    r.log.ball_measured.conservativeResize(tick, 3);
+    r.log.confidence.conservativeResize(tick);
+    r.log.q.conservativeResize(tick, hand.n_joints());
+    r.log.q_target.conservativeResize(tick, hand.n_joints());
+    r.log.phase.conservativeResize(tick);
+  }
+  return r;
+}
+
+}  // namespace ndacatch
