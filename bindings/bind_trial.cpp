@@ -4,6 +4,8 @@
 #include "ndacatch/phase_controller.hpp"
 #include "ndacatch/scenario.hpp"
 #include "ndacatch/trial.hpp"
+#include "ndacatch/world.hpp"
+#include "ndacatch/world_scene.hpp"
 
 namespace py = pybind11;
 using namespace ndacatch;
@@ -84,6 +86,24 @@ void init_trial(py::module_& m) {
         d["control"] = r.times.control;
         return d;
       });
+
+  m.def(
+      "world_scene",
+      [](const World& w) {
+        return make_scene(w.hand(), w.q(), w.ball_position(), w.ball_velocity(), w.options());
+      },
+      py::arg("world"), "The render Scene of a World now (ball bright, hand, table and backdrop dark).");
+  m.def(
+      "scene_at",
+      [](const Scenario& s, const HandModel& hand, const py::handle& q, const py::handle& ball, bool presentation) {
+        SceneColors colors;
+        if (presentation) colors = SceneColors{245, 160, 130, 110, 70};  // lighter, for people rather than the tracker
+        return make_scene(hand, py_convert::vector(q, "q", hand.n_joints()), py_convert::vector(ball, "ball", 3),
+                          Eigen::Vector3d::Zero(), s.world, colors);
+      },
+      py::arg("scenario"), py::arg("hand"), py::arg("q"), py::arg("ball"), py::arg("presentation") = false,
+      "The render Scene of a scenario's world with the hand at q and the ball at `ball` (to redraw logs);\n"
+      "presentation=True uses lighter colours for pictures.");
 
   m.def(
       "_run_trial",

@@ -83,7 +83,8 @@ Camera Camera::high_speed_default(int width, int height) {
 }
 
 Camera Camera::camcorder_default() {
-  return look_at(Eigen::Vector3d(0.85, -0.75, 0.30), Eigen::Vector3d(0.22, 0.0, -0.09), Eigen::Vector3d::UnitZ(),
+  // Close to the hand, from the camera side and above, like the seed's Fig. 13.
+  return look_at(Eigen::Vector3d(0.42, -0.36, 0.16), Eigen::Vector3d(0.12, 0.0, -0.06), Eigen::Vector3d::UnitZ(),
                  480, 360, 45.0 * M_PI / 180.0, true);
 }
 

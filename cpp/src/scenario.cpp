@@ -191,7 +191,7 @@ void validate(const Scenario& s) {
     fail("camera.rate_hz", "the camera, the controller and the 1 ms world step must share one rate (1000 Hz)");
   if (s.camera.width < 16 || s.camera.height < 16 || s.camera.width > 4096 || s.camera.height > 4096)
     fail("camera", "width and height must be in [16, 4096]");
-  if (s.camera.noise_std < 0 || s.camera.noise_std > 100) fail("camera.noise_std", "must be in [0, 100]");
+  if (s.camera.noise_std < 0 || s.camera.noise_std > 36) fail("camera.noise_std", "must be in [0, 36] gray levels");
   if (s.camera.exposure < 0 || s.camera.exposure > 0.01) fail("camera.exposure", "must be in [0, 0.01] s");
   if (c.latency_ticks < 1 || c.latency_ticks > 100) fail("control.latency_ticks", "must be in [1, 100]");
   if (c.hold_time <= 0 || c.hold_time > 10) fail("control.hold_time", "must be in (0, 10] s");

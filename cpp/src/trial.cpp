@@ -114,7 +114,8 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
 
     t0 = Clock::now();
     const Eigen::Vector3d ball = world.ball_position();
-    const Scene scene = make_scene(hand, pose_cache.update(world.q()), ball, world.ball_velocity(), wo, {}, occluders);
+    const Scene scene = make_scene(hand, pose_cache.update(world.q()), ball, world.ball_velocity(), wo, {}, occluders,
+                                   pose_cache.moving());
     renderer.render(scene, image.data(), image.size(), ro);
     if (opt.time_stages) r.times.render.push_back(us_since(t0));
 

@@ -4,7 +4,7 @@ namespace ndacatch {
 
 Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& ball,
                  const Eigen::Vector3d& ball_velocity, const WorldOptions& world, const SceneColors& colors,
-                 const std::vector<Box>& extra_boxes) {
+                 const std::vector<Box>& extra_boxes, bool hand_moving) {
   Scene s;
   s.background = Eigen::Vector3d::Constant(colors.backdrop);
   const auto T = hand.link_poses(q);
@@ -21,6 +21,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           sp.radius = p.radius;
           sp.color = Eigen::Vector3d::Constant(gray);
           sp.id = id++;
+          sp.dynamic = hand_moving;
           s.spheres.push_back(sp);
           break;
         }
@@ -32,6 +33,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           c.radius = p.radius;
           c.color = Eigen::Vector3d::Constant(gray);
           c.id = id++;
+          c.dynamic = hand_moving;
           s.capsules.push_back(c);
           break;
         }
@@ -41,6 +43,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           b.size = p.size;
           b.color = Eigen::Vector3d::Constant(gray);
           b.id = id++;
+          b.dynamic = hand_moving && links[l].finger >= 0;  // the palm never moves
           s.boxes.push_back(b);
           break;
         }
@@ -73,7 +76,12 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
 }
 
 const Eigen::VectorXd& HandPoseCache::update(const Eigen::VectorXd& q) {
-  if (q_.size() != q.size() || (q - q_).cwiseAbs().maxCoeff() > tolerance_) q_ = q;
+  if (q_.size() != q.size() || (q - q_).cwiseAbs().maxCoeff() > tolerance_) {
+    q_ = q;
+    still_ticks_ = 0;
+  } else if (still_ticks_ < settle_ticks_) {
+    ++still_ticks_;
+  }
   return q_;
 }
 

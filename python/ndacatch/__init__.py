@@ -15,9 +15,20 @@ from ndacatch._core import (
     Hand,
     Manipulability,
     PlannerOptions,
+    BallMeasurement,
+    BlobTracker,
+    Camera,
+    Renderer,
+    Scenario,
+    Scene,
+    TrialResult,
     World,
     WorldContact,
     __version__,
+    render,
+    scene_at,
+    triangulate,
+    world_scene,
     analyze_arm_hand,
     analyze_grasp,
     arm_hand_jacobian,
@@ -32,6 +43,7 @@ from ndacatch._core import (
 from ndacatch import examples
 from ndacatch.data import NDA_HAND_URDF
 from ndacatch.planning import Candidate, Plan, plan_catch_grasps
+from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
 
 
 def _nda_hand() -> Hand:
@@ -41,7 +53,30 @@ def _nda_hand() -> Hand:
 
 Hand.nda = staticmethod(_nda_hand)
 
+
+def _camera_render(self, world, noise_std: float = 0.0, seed: int = 0):
+    """The image this camera sees of a World now (H x W uint8, H x W x 3 for colour)."""
+    return render(self, world_scene(world), noise_std=noise_std, seed=seed)
+
+
+Camera.render = _camera_render
+
 __all__ = [
+    "BallMeasurement",
+    "BlobTracker",
+    "Camera",
+    "OUTCOMES",
+    "Renderer",
+    "Scenario",
+    "Scene",
+    "TrialResult",
+    "load_scenario",
+    "render",
+    "run_trial",
+    "scene_at",
+    "trial_summary",
+    "triangulate",
+    "world_scene",
     "DEFAULT_RTOL",
     "ArmHandAnalysis",
     "ContactModel",

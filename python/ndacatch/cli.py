@@ -89,6 +89,32 @@ def cmd_plan(args) -> int:
     return 0
 
 
+def cmd_catch(args) -> int:
+    from ndacatch import catching, trial_plots  # noqa: PLC0415
+
+    try:
+        scenario = catching.load_scenario(args.scenario)
+        result = catching.run_trial(scenario, args.seed)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+    hand = catching.scenario_hand(scenario)
+    summary = catching.trial_summary(result, scenario)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "trial.json").write_text(json.dumps(summary, indent=1))
+    written = ["trial.json"]
+    if not args.no_plots:
+        trial_plots.plot_ball(result, scenario, out / "ball.png")
+        trial_plots.plot_joints(result, hand, out / "joints.png")
+        trial_plots.plot_snapshots(result, scenario, hand, out / "snapshots.png")
+        trial_plots.write_camera_gif(result, scenario, hand, out / "camera.gif")
+        written += ["ball.png", "joints.png", "snapshots.png", "camera.gif"]
+    print(f"scenario {scenario.name}, seed {args.seed}")
+    print(catching.format_summary(summary))
+    print(f"wrote {', '.join(str(out / w) for w in written)}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ndacatch", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -102,6 +128,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rtol", type=float, default=1e-9, help="relative rank tolerance (default 1e-9)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=cmd_analyze)
+
+    p = sub.add_parser("catch", help="one throw of a catching scenario, with its pictures")
+    p.add_argument("--scenario", help="scenario TOML (default: the built-in paper.toml)")
+    p.add_argument("--seed", type=int, default=0, help="the trial's seed (default 0)")
+    p.add_argument("--out", default="out/catch", help="output directory (default out/catch)")
+    p.add_argument("--no-plots", action="store_true", help="only trial.json")
+    p.set_defaults(func=cmd_catch)
 
     p = sub.add_parser("plan", help="plan the catching grasps of seed 000 (21 candidates on line 3)")
     p.add_argument("--urdf", help="hand URDF (default: the built-in NDA Hand)")

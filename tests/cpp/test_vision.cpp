@@ -165,7 +165,8 @@ TEST(Camera, PixelConventionAndDefaultView) {
     }
   const Camera cc = Camera::camcorder_default();
   EXPECT_EQ(cc.channels(), 3);
-  for (const Vector3d& p : {Vector3d(0, 0, 0), Vector3d(0.48, 0, -0.2), Vector3d(0.6, 0, 0.1), Vector3d(0.1, 0, 0.06)}) {
+  // The camcorder frames the hand and the last 0.2 m of the flight (the seed's Fig. 13).
+  for (const Vector3d& p : {Vector3d(0, 0, 0), Vector3d(0.07, 0, -0.05), Vector3d(0.25, 0, -0.1), Vector3d(0.1, 0, 0.06)}) {
     const Vector2d uv = truth_uv(cc, p);
     EXPECT_TRUE(cc.in_image(uv.x(), uv.y())) << p.transpose();
   }

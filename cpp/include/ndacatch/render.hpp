@@ -70,9 +70,9 @@ struct Scene {
 struct RenderOptions {
   // Gaussian sensor noise, std in gray levels (0: none), added to every pixel
   // after shading, then rounded and clamped to [0, 255]. Needs `rng`: one
-  // 64-bit draw per frame seeds a fast per-frame stream (SplitMix64), whose
-  // 12-bit chunks index a table of 4096 standard-normal quantiles (unit
-  // variance, tails cut at 3.5 sigma); so the same seed gives the same image.
+  // draw per frame picks where the frame starts reading a fixed field of 2^18
+  // unit normals (from a table of standard-normal quantiles, tails cut at 3.5
+  // sigma), so the same seed gives the same images and frames differ.
   double noise_std = 0.0;
   std::mt19937_64* rng = nullptr;
   // Exposure (motion) blur: moving spheres (non-zero velocity, dynamic) are

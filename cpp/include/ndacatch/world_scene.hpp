@@ -16,23 +16,30 @@ struct SceneColors {
 };
 
 // The scene with the hand at q and the ball at `ball` (moving at
-// `ball_velocity`, for exposure blur). The hand counts as static for the
-// renderer's cache, so callers re-render it only when q moved (see
-// HandPoseCache); the ball is dynamic.
+// `ball_velocity`, for exposure blur). The ball is dynamic; the hand is
+// dynamic only when `hand_moving` (the renderer then casts it every frame,
+// ~0.1 ms) and otherwise part of the cached static image (one rebuild,
+// ~1 ms, when it stops). HandPoseCache decides.
 Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& ball,
                  const Eigen::Vector3d& ball_velocity, const WorldOptions& world, const SceneColors& colors = {},
-                 const std::vector<Box>& extra_boxes = {});
+                 const std::vector<Box>& extra_boxes = {}, bool hand_moving = false);
 
 // Holds the hand pose used for rendering until the real one moved by more
 // than `tolerance` rad on some joint (1e-3 rad at 0.1 m is 0.1 mm, far below a
 // pixel), so a hand holding still does not invalidate the static cache.
+// It also tells whether the hand is moving: it moved within the last
+// `settle_ticks` ticks.
 class HandPoseCache {
  public:
-  explicit HandPoseCache(double tolerance = 1e-3) : tolerance_(tolerance) {}
+  explicit HandPoseCache(double tolerance = 2e-3, int settle_ticks = 5)
+      : tolerance_(tolerance), settle_ticks_(settle_ticks) {}
   const Eigen::VectorXd& update(const Eigen::VectorXd& q);
+  bool moving() const { return still_ticks_ < settle_ticks_; }
 
  private:
   double tolerance_;
+  int settle_ticks_;
+  int still_ticks_ = 0;
   Eigen::VectorXd q_;
 };
 

@@ -1,0 +1,134 @@
+"""One catching trial of seed 000 in simulation: scenarios, the trial, its summary.
+
+`load_scenario(path=None)` reads a scenario TOML (None: the built-in paper.toml, the seed's
+set-up); `run_trial(scenario, seed)` runs the 1 kHz loop world -> camera -> tracker ->
+phase controller -> world in C++ with the GIL released and returns a TrialResult.
+The catching-grasp plan of a scenario is computed once (about 0.4 s) and cached.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ndacatch import _core
+from ndacatch.data import DATA_DIR
+
+SCENARIO_DIR = DATA_DIR / "scenarios"
+DEFAULT_SCENARIO = SCENARIO_DIR / "paper.toml"
+OUTCOMES = ("caught", "missed", "bounced_off", "dropped", "late", "lost_track")
+
+_plans: dict = {}
+_hands: dict = {}
+
+
+def load_scenario(path=None):
+    """A Scenario from a TOML file (None: the built-in paper.toml). Unknown keys, wrong types
+    and impossible values raise ValueError naming the key."""
+    p = DEFAULT_SCENARIO if path is None else Path(path)
+    if not p.is_file():
+        raise ValueError(f"no scenario file {p}")
+    return _core._load_scenario_file(str(p))
+
+
+def scenario_hand(scenario):
+    """The hand of a scenario (its hand_urdf, or the NDA Hand), loaded once."""
+    from ndacatch import Hand  # noqa: PLC0415
+
+    key = scenario.hand_urdf or ""
+    if key not in _hands:
+        _hands[key] = Hand.from_urdf(key) if key else Hand.nda()
+    return _hands[key]
+
+
+def _planner_key(scenario) -> tuple:
+    o = scenario.planner
+    return (scenario.hand_urdf, o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.primary_angles_deg),
+            o.offset_limit_deg, o.model, o.min_clearance, o.standby_open_deg, o.ball_speed_x, o.x2,
+            o.max_evaluations)
+
+
+def scenario_plan(scenario):
+    """The C++ catching-grasp plan of a scenario, computed once per planner setting."""
+    key = _planner_key(scenario)
+    if key not in _plans:
+        _plans[key] = _core._plan_catch_grasps(scenario_hand(scenario), scenario.planner)
+    return _plans[key]
+
+
+def run_trial(scenario=None, seed: int = 0, *, log: bool = True, time_stages: bool = False):
+    """Run one throw of `scenario` (default: the built-in paper scenario) with `seed`.
+
+    Returns a TrialResult: outcome ('caught', 'missed', 'bounced_off', 'dropped', 'late',
+    'lost_track'), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
+    sigma_achieved, catch_point, and 1 kHz logs (t, ball_true, ball_measured, q, q_target,
+    phase). The same scenario and seed give the same result.
+    """
+    if scenario is None:
+        scenario = load_scenario()
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    return _core._run_trial(scenario, scenario_hand(scenario), scenario_plan(scenario), int(seed), log, time_stages)
+
+
+def _num(x):
+    x = float(x)
+    return None if math.isnan(x) else x
+
+
+def trial_summary(result, scenario=None) -> dict:
+    """The JSON-ready summary of a trial (trial.json): the result's scalar attributes."""
+    d = {
+        "outcome": result.outcome,
+        "detail": result.detail,
+        "seed": int(result.seed),
+        "sigma_planned": _num(result.sigma_planned),
+        "sigma_achieved": _num(result.sigma_achieved),
+        "candidate": int(result.candidate),
+        "candidate_line1": int(result.candidate_line1),
+        "z1": _num(result.z1),
+        "z2": _num(result.z2),
+        "t_line1": _num(result.t_line1),
+        "t_line2": _num(result.t_line2),
+        "t_contact": _num(result.t_contact),
+        "t_close": _num(result.t_close),
+        "t_arrival_predicted": _num(result.t_arrival),
+        "catch_point": [_num(v) for v in result.catch_point],
+        "fingers_holding": list(result.fingers_holding),
+        "duration": float(result.duration),
+    }
+    if scenario is not None:
+        plan = scenario_plan(scenario)
+        if result.candidate >= 0:
+            d["candidate_z_c"] = float(plan.candidates[result.candidate].z_c)
+        d["scenario"] = scenario.name
+        d["lines"] = list(scenario.lines)
+    return d
+
+
+def format_summary(d: dict) -> str:
+    """The summary a person reads after `ndacatch catch`."""
+    def ms(t):
+        return "-" if t is None else f"{t * 1e3:.0f} ms"
+
+    def mm(z):
+        return "-" if z is None else f"{z * 1e3:+.1f} mm"
+
+    cp = d["catch_point"]
+    ratio = (d["sigma_achieved"] / d["sigma_planned"]) if d["sigma_achieved"] and d["sigma_planned"] else None
+    lines = [
+        f"outcome: {d['outcome'].upper()}" + (f" ({d['detail']})" if d["detail"] else ""),
+        f"catch point: " + ("-" if cp[0] is None else f"x = {cp[0]:.3f} m, y = {cp[1]:+.3f} m, z = {cp[2]:+.3f} m"),
+        f"line 1 at {ms(d['t_line1'])}: z1 = {mm(d['z1'])} -> candidate {d['candidate_line1']}",
+        f"line 2 at {ms(d['t_line2'])}: z2 = {mm(d['z2'])} -> candidate {d['candidate']}"
+        + (f" (z_c = {mm(d.get('candidate_z_c'))})" if "candidate_z_c" in d else ""),
+        f"closing at {ms(d['t_close'])}, predicted arrival {ms(d['t_arrival_predicted'])}, "
+        f"first contact {ms(d['t_contact'])}",
+        "sigma planned {} / achieved {}{}".format(
+            "-" if d["sigma_planned"] is None else f"{d['sigma_planned']:.4g}",
+            "-" if d["sigma_achieved"] is None else f"{d['sigma_achieved']:.4g}",
+            "" if ratio is None else f" ({ratio * 100:.0f} %)"),
+    ]
+    return "\n".join(lines)
