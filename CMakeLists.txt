@@ -90,6 +90,9 @@ target_link_libraries(ndacatch_trial PUBLIC ndacatch_planning ndacatch_sim ndaca
 target_compile_options(ndacatch_trial PRIVATE -Wall -Wextra)
 
 # --- apps ---------------------------------------------------------------------
+add_executable(ndacatch_run apps/ndacatch_run.cpp)
+target_link_libraries(ndacatch_run PRIVATE ndacatch_trial)
+
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
 target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning ndacatch_sim)
 
@@ -114,7 +117,7 @@ if(NDACATCH_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE ndacatch_trial)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
-  install(TARGETS ndacatch_bench_core RUNTIME DESTINATION ndacatch/bin)
+  install(TARGETS ndacatch_bench_core ndacatch_bench_vision ndacatch_run RUNTIME DESTINATION ndacatch/bin)
 endif()
 
 # --- tests ----------------------------------------------------------------------

@@ -96,9 +96,10 @@ def plot_snapshots(result, scenario, hand, path, n=6) -> None:
     plt.close(fig)
 
 
-def write_camera_gif(result, scenario, hand, path, every=4, noise_std=None) -> int:
+def write_camera_gif(result, scenario, hand, path, every=4, noise_std=0.0) -> int:
     """The 1 kHz camera re-rendered from the log (every `every` ms), the tracker's estimate as a
-    red cross; returns the frame count."""
+    red cross; returns the frame count. Rendered without the sensor noise the tracker saw by
+    default (noise_std=None adds the scenario's): noise does not compress, a noisy GIF is ~8 MB."""
     from PIL import Image, ImageDraw  # noqa: PLC0415 - matplotlib's dependency
 
     cam = _core.Camera.high_speed(scenario.camera["width"], scenario.camera["height"])

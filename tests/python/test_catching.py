@@ -1,0 +1,92 @@
+"""One catching trial end to end, its outcomes, the scenario files and `ndacatch catch`."""
+
+import json
+
+import numpy as np
+import pytest
+
+import ndacatch as nc
+from ndacatch import cli
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return nc.load_scenario()
+
+
+@pytest.fixture(scope="module")
+def trial(paper):
+    return nc.run_trial(paper, 0)
+
+
+def test_default_scenario_is_caught_with_the_planned_grasp(trial):
+    assert trial.outcome == "caught"
+    assert trial.sigma_achieved == pytest.approx(trial.sigma_planned, rel=0.2)
+    assert 0 in trial.fingers_holding and len(trial.fingers_holding) >= 2  # the thumb among them
+    assert abs(trial.catch_point[0] - 0.07) < 0.01 and abs(trial.catch_point[2]) < 0.02
+
+
+def test_same_seed_same_trial(paper, trial):
+    again = nc.run_trial(paper, 0)
+    assert again.outcome == trial.outcome
+    np.testing.assert_array_equal(again.q, trial.q)
+    np.testing.assert_array_equal(again.ball_measured, trial.ball_measured)
+
+
+def test_logs_and_events_are_consistent(paper, trial):
+    n = len(trial.t)
+    for a in (trial.ball_true, trial.ball_measured):
+        assert a.shape == (n, 3)
+    assert trial.q.shape == trial.q_target.shape == (n, 9)
+    assert np.all(np.diff(trial.phase) >= 0)  # phases only advance
+    x1, x2, x3 = paper.lines
+    i1 = np.argmax(trial.phase >= 1)
+    assert trial.t[i1] == trial.t_line1 and trial.ball_measured[i1, 0] <= x1 < trial.ball_measured[i1 - 1, 0]
+    assert trial.z1 == trial.ball_measured[i1, 2]
+    i2 = np.argmax(trial.phase >= 2)
+    assert trial.t[i2] == trial.t_line2 and trial.z2 == trial.ball_measured[i2, 2]
+    # the chosen candidate is the one nearest z2
+    plan = nc.catching.scenario_plan(paper)
+    z = np.array([c.z_c for c in plan.candidates])
+    assert trial.candidate == int(np.argmin(np.abs(z - trial.z2)))
+    # in flight, the measurements follow the truth where the tracker saw the ball
+    seen = np.all(np.isfinite(trial.ball_measured), axis=1) & (trial.t < trial.t_contact)
+    assert seen.sum() > 200
+    err = np.linalg.norm(trial.ball_measured[seen] - trial.ball_true[seen], axis=1)
+    assert np.median(err) < 0.5e-3 and err.max() < 2e-3
+
+
+def test_summary_keys(paper, trial):
+    d = nc.trial_summary(trial, paper)
+    for k in ("outcome", "sigma_planned", "sigma_achieved", "candidate", "z1", "z2", "t_line1", "t_line2",
+              "t_contact"):
+        assert k in d
+    json.dumps(d)
+
+
+def test_bad_scenarios_are_clear_errors(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\n[ball]\nmass = -1\n')
+    with pytest.raises(ValueError, match="ball.mass"):
+        nc.load_scenario(bad)
+    bad.write_text('[camera]\nwidht = 256\n')
+    with pytest.raises(ValueError, match="camera.widht: unknown key"):
+        nc.load_scenario(bad)
+    bad.write_text('[lines\n')
+    with pytest.raises(ValueError, match="bad.toml:1"):
+        nc.load_scenario(bad)
+    with pytest.raises(ValueError, match="no scenario file"):
+        nc.load_scenario(tmp_path / "none.toml")
+    with pytest.raises(ValueError, match="seed"):
+        nc.run_trial(None, -1)
+
+
+def test_cli_catch_writes_the_pictures_and_trial_json(tmp_path, capsys):
+    assert cli.main(["catch", "--seed", "0", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "outcome: CAUGHT" in out
+    d = json.loads((tmp_path / "trial.json").read_text())
+    assert d["outcome"] == "caught"
+    for name in ("ball.png", "joints.png", "snapshots.png", "camera.gif"):
+        assert (tmp_path / name).stat().st_size > 1000
+    assert (tmp_path / "camera.gif").read_bytes()[:6] == b"GIF89a"
