@@ -90,3 +90,31 @@ def test_cli_catch_writes_the_pictures_and_trial_json(tmp_path, capsys):
     for name in ("ball.png", "joints.png", "snapshots.png", "camera.gif"):
         assert (tmp_path / name).stat().st_size > 1000
     assert (tmp_path / "camera.gif").read_bytes()[:6] == b"GIF89a"
+
+
+def _variant(tmp_path, *subs):
+    """The paper scenario with line substitutions (old, new), as a TOML file."""
+    text = nc.catching.DEFAULT_SCENARIO.read_text()
+    for old, new in subs:
+        assert old in text
+        text = text.replace(old, new)
+    path = tmp_path / "variant.toml"
+    path.write_text(text)
+    return nc.load_scenario(path)
+
+
+def test_constructed_drop_and_bounce(tmp_path):
+    # A ball ten times heavier slips out between the fingers and falls.
+    heavy = _variant(tmp_path, ("mass = 0.05", "mass = 0.5"))
+    assert nc.run_trial(heavy, 0).outcome == "dropped"
+    # Without the squeeze the planned contacts alone do not hold the ball.
+    loose = _variant(tmp_path, ("hold_time = 0.5", "hold_time = 0.5\nsqueeze_deg = 0"))
+    assert nc.run_trial(loose, 0).outcome == "dropped"
+    # 10 mm out of the plane at the hand the ball hits the fingers off-centre and flies away.
+    side = _variant(tmp_path, ("velocity = [-2.0, 0.0, 0.0]", "velocity = [-2.0, 0.022, 0.0]"))
+    r = nc.run_trial(side, 0)
+    assert r.outcome == "bounced_off" and np.isfinite(r.t_contact)
+    # A faster throw arrives before the hand has formed the pre-shape.
+    fast = _variant(tmp_path, ("velocity = [-2.0, 0.0, 0.0]", "velocity = [-3.0, 0.0, 0.0]"),
+                    ("spin = [0.0, -64.516129, 0.0]", "spin = [0.0, -96.77, 0.0]"))
+    assert nc.run_trial(fast, 0).outcome == "late"
