@@ -53,6 +53,16 @@ double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eig
 
 }  // namespace
 
+void TrialLog::resize(Eigen::Index n, Eigen::Index joints) {
+  t.conservativeResize(n);
+  ball_true.conservativeResize(n, 3);
+  ball_measured.conservativeResize(n, 3);
+  confidence.conservativeResize(n);
+  q.conservativeResize(n, joints);
+  q_target.conservativeResize(n, joints);
+  phase.conservativeResize(n);
+}
+
 TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
                       const TrialOptions& opt) {
   validate(sc);
@@ -86,15 +96,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   const int n = static_cast<int>(std::lround(sc.duration / dt));
   TrialResult r;
   r.seed = seed;
-  if (opt.log) {
-    r.log.t.resize(n);
-    r.log.ball_true.resize(n, 3);
-    r.log.ball_measured.resize(n, 3);
-    r.log.confidence.resize(n);
-    r.log.q.resize(n, hand.n_joints());
-    r.log.q_target.resize(n, hand.n_joints());
-    r.log.phase.resize(n);
-  }
+  if (opt.log) r.log.resize(n, hand.n_joints());
   std::deque<Eigen::VectorXd> pending;  // commands waiting out the latency
   for (int i = 0; i < sc.control.latency_ticks; ++i) pending.push_back(plan.q_standby);
 
@@ -103,7 +105,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   Eigen::Vector3d p_contact = Eigen::Vector3d::Zero();
   double t_judge = INFINITY;
   bool decided = false;
-  bool late_at_contact = false;
+  bool late_on_arrival = false, readiness_checked = false;
 
   int tick = 0;
   for (; tick < n && !decided; ++tick) {
@@ -159,8 +161,20 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
       r.t_contact = t;
       p_contact = ball;
       t_judge = t + sc.control.hold_time;
-      const double err = (world.q() - controller.preshape()).cwiseAbs().maxCoeff();
-      late_at_contact = controller.phase() < Phase::Catching || err > 0.1;
+    }
+    // Was the hand ready when the ball arrived (first contact or line 3,
+    // whichever came first)? Ready: past line 2, every joint within 0.1 rad
+    // of the range between the pre-shape and theta_goal.
+    if (!readiness_checked && (contact || ball.x() <= sc.planner.x_c)) {
+      readiness_checked = true;
+      late_on_arrival = controller.phase() < Phase::Catching;
+      if (!late_on_arrival) {
+        const Eigen::VectorXd& a = controller.preshape();
+        const Eigen::VectorXd& b = plan.candidates[controller.events().candidate].q_goal;
+        const Eigen::VectorXd q = world.q();
+        for (Eigen::Index j = 0; j < q.size(); ++j)
+          late_on_arrival |= q(j) < std::min(a(j), b(j)) - 0.1 || q(j) > std::max(a(j), b(j)) + 0.1;
+      }
     }
     if (fingers.size() >= 2) between_fingers = true;
     if (contact) {
@@ -190,7 +204,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
     if (std::isnan(e.z2) && crossed_line2) {
       r.outcome = "lost_track";
       r.detail = std::isnan(e.z1) ? "no measurement at line 1" : "no measurement at line 2";
-    } else if (contact && late_at_contact) {
+    } else if (contact && late_on_arrival) {
       r.outcome = "late";
       r.detail = "first contact before the pre-shape was formed";
     } else if (!contact || !between_fingers) {
@@ -207,15 +221,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   r.candidate_line1 = e.candidate_line1;
   if (r.candidate >= 0) r.sigma_planned = plan.candidates[r.candidate].sigma;
   r.duration = tick * dt;
-  if (opt.log) {  // trim to the ticks run
-    r.log.t.conservativeResize(tick);
-    r.log.ball_true.conservativeResize(tick, 3);
-    r.log.ball_measured.conservativeResize(tick, 3);
-    r.log.confidence.conservativeResize(tick);
-    r.log.q.conservativeResize(tick, hand.n_joints());
-    r.log.q_target.conservativeResize(tick, hand.n_joints());
-    r.log.phase.conservativeResize(tick);
-  }
+  if (opt.log) r.log.resize(tick, hand.n_joints());  // trim to the ticks run
   return r;
 }
 

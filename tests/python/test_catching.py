@@ -114,7 +114,6 @@ def test_constructed_drop_and_bounce(tmp_path):
     side = _variant(tmp_path, ("velocity = [-2.0, 0.0, 0.0]", "velocity = [-2.0, 0.022, 0.0]"))
     r = nc.run_trial(side, 0)
     assert r.outcome == "bounced_off" and np.isfinite(r.t_contact)
-    # A faster throw arrives before the hand has formed the pre-shape.
-    fast = _variant(tmp_path, ("velocity = [-2.0, 0.0, 0.0]", "velocity = [-3.0, 0.0, 0.0]"),
-                    ("spin = [0.0, -64.516129, 0.0]", "spin = [0.0, -96.77, 0.0]"))
-    assert nc.run_trial(fast, 0).outcome == "late"
+    # Lines moved next to the hand: the ball arrives before the hand has formed its pre-shape.
+    early = _variant(tmp_path, ("x1 = 0.33", "x1 = 0.09"), ("x2 = 0.15", "x2 = 0.08"))
+    assert nc.run_trial(early, 0).outcome == "late"

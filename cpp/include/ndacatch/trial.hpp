@@ -10,9 +10,11 @@
 // - bounced_off: the ball was between two fingers (touching both) at some
 //   time, then got 0.1 m away from its position at first contact (and did
 //   not fall onto the table first);
-// - late: the first contact came before the hand had formed its pre-shape
-//   (a joint more than 0.1 rad from the pre-shape target, or the controller
-//   still before line 2), and the ball was not caught;
+// - late: when the ball arrived (its first contact with the hand or its
+//   crossing of line 3, whichever came first) the hand was not yet on its
+//   planned motion (the controller still before line 2, or a joint more than
+//   0.1 rad outside the range between the pre-shape and theta_goal), and the
+//   ball was not caught;
 // - lost_track: the tracker lost the ball before the controller could take
 //   its line-2 decision (no z2) while the ball did cross line 2, and it was
 //   not caught;
@@ -38,6 +40,9 @@ struct TrialLog {
   Eigen::VectorXd confidence;      // N
   Eigen::MatrixXd q, q_target;     // N x n_joints
   Eigen::VectorXi phase;           // N, Phase values
+
+  // Sizes every log to n ticks, keeping the first ones (to trim after an early end).
+  void resize(Eigen::Index n, Eigen::Index joints);
 };
 
 struct StageTimes {  // per tick, microseconds
