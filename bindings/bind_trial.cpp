@@ -45,7 +45,54 @@ void init_trial(py::module_& m) {
         d["hold_time"] = s.control.hold_time;
         return d;
       })
+      .def_property_readonly("perturbations", [](const Scenario& s) {
+        const Perturbations& P = s.perturbations;
+        py::dict d;
+        d["lateral_velocity_std"] = P.lateral_velocity_std;
+        d["release_position_std"] = P.release_position_std;
+        d["release_speed_std"] = P.release_speed_std;
+        d["release_spin_std"] = P.release_spin_std;
+        d["restitution_std"] = P.restitution_std;
+        d["friction_std"] = P.friction_std;
+        d["camera_noise_std"] = P.camera_noise_std;
+        d["dropped_frames"] = P.dropped_frames;
+        d["extra_latency_max"] = P.extra_latency_max;
+        return d;
+      })
+      .def(
+          "with_mode",
+          [](const Scenario& s, const std::string& mode) {
+            Scenario c = s;
+            c.mode = mode;
+            validate(c);
+            return c;
+          },
+          py::arg("mode"), "A copy in another mode ('paper' or 'predictive').")
       .def("__repr__", [](const Scenario& s) { return "Scenario('" + s.name + "', mode='" + s.mode + "')"; });
+
+  py::class_<TrialDraw>(m, "TrialDraw", "What one trial drew from its seed (the scenario's perturbations).")
+      .def_readonly("lateral_velocity", &TrialDraw::lateral_velocity)
+      .def_readonly("release_offset", &TrialDraw::release_offset)
+      .def_readonly("speed_scale", &TrialDraw::speed_scale)
+      .def_readonly("spin_offset", &TrialDraw::spin_offset)
+      .def_readonly("restitution", &TrialDraw::restitution)
+      .def_readonly("friction", &TrialDraw::friction)
+      .def_readonly("camera_noise_std", &TrialDraw::camera_noise_std)
+      .def_readonly("extra_latency", &TrialDraw::extra_latency)
+      .def("to_dict", [](const TrialDraw& d) {
+        py::dict o;
+        o["lateral_velocity"] = d.lateral_velocity;
+        o["release_offset"] = std::vector<double>(d.release_offset.data(), d.release_offset.data() + 3);
+        o["speed_scale"] = d.speed_scale;
+        o["spin_offset"] = std::vector<double>(d.spin_offset.data(), d.spin_offset.data() + 3);
+        o["restitution"] = d.restitution;
+        o["friction"] = d.friction;
+        o["camera_noise_std"] = d.camera_noise_std;
+        o["extra_latency"] = d.extra_latency;
+        return o;
+      });
+  m.def("draw_perturbations", &draw_perturbations, py::arg("scenario"), py::arg("seed"),
+        "The perturbations trial `seed` of `scenario` draws.");
 
   m.def("_load_scenario_file", &load_scenario_file, py::arg("path"));
   m.def("_load_scenario_string", &load_scenario_string, py::arg("text"), py::arg("source") = "<string>");
@@ -69,6 +116,10 @@ void init_trial(py::module_& m) {
       .def_readonly("catch_point", &TrialResult::catch_point)
       .def_readonly("fingers_holding", &TrialResult::fingers_holding)
       .def_readonly("duration", &TrialResult::duration)
+      .def_readonly("draw", &TrialResult::draw, "The perturbations this trial drew.")
+      .def_readonly("lateral_deviation", &TrialResult::lateral_deviation,
+                    "True y of the ball where it crossed line 3 (m; NaN if it never did).")
+      .def_readonly("dropped_frames", &TrialResult::dropped_frames)
       .def_property_readonly("t", [](const TrialResult& r) { return r.log.t; }, "1 kHz log: time (s).")
       .def_property_readonly("ball_true", [](const TrialResult& r) { return r.log.ball_true; })
       .def_property_readonly("ball_measured", [](const TrialResult& r) { return r.log.ball_measured; },

@@ -157,6 +157,19 @@ Scenario from_table(const toml::table& root) {
   ctl.number("servo_bandwidth_hz", s.world.servo.bandwidth_hz);
   ctl.finish();
 
+  Reader pt = r.sub("perturbations");
+  Perturbations& P = s.perturbations;
+  pt.number("lateral_velocity_std", P.lateral_velocity_std);
+  pt.number("release_position_std", P.release_position_std);
+  pt.number("release_speed_std", P.release_speed_std);
+  pt.number("release_spin_std", P.release_spin_std);
+  pt.number("restitution_std", P.restitution_std);
+  pt.number("friction_std", P.friction_std);
+  pt.number("camera_noise_std", P.camera_noise_std);
+  pt.number("dropped_frames", P.dropped_frames);
+  pt.integer("extra_latency_max", P.extra_latency_max);
+  pt.finish();
+
   Reader pl = r.sub("planner");
   double z_min = -0.02, z_max = 0.02, z_step = 0.002;
   pl.number("z_min", z_min);
@@ -204,6 +217,18 @@ void validate(const Scenario& s) {
   if (b.restitution < 0 || b.restitution > 1) fail("ball.restitution", "must be in [0, 1]");
   if (s.world.table.restitution < 0 || s.world.table.restitution > 1) fail("table.restitution", "must be in [0, 1]");
   if (b.friction < 0 || s.world.table.friction < 0) fail("friction", "must be >= 0");
+  const Perturbations& P = s.perturbations;
+  for (const auto& [v, name] : {std::pair{P.lateral_velocity_std, "lateral_velocity_std"},
+                                {P.release_position_std, "release_position_std"},
+                                {P.release_speed_std, "release_speed_std"}, {P.release_spin_std, "release_spin_std"},
+                                {P.restitution_std, "restitution_std"}, {P.friction_std, "friction_std"},
+                                {P.camera_noise_std, "camera_noise_std"}})
+    if (v < 0) fail(std::string("perturbations.") + name, "must be >= 0");
+  if (P.lateral_velocity_std > 5 || P.release_position_std > 0.2 || P.release_speed_std > 0.5)
+    fail("perturbations", "spreads that large make no sense for this experiment");
+  if (P.dropped_frames < 0 || P.dropped_frames > 1) fail("perturbations.dropped_frames", "must be a probability");
+  if (P.extra_latency_max < 0 || P.extra_latency_max > 100)
+    fail("perturbations.extra_latency_max", "must be in [0, 100] ticks");
   if (s.world.release.position.z() < s.world.table.top_z + b.radius)
     fail("release.position", "the ball starts inside the table");
 }

@@ -1,5 +1,6 @@
 #include "ndacatch/trial.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <random>
@@ -53,6 +54,23 @@ double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eig
 
 }  // namespace
 
+TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0x70657274u};
+  std::mt19937_64 rng(seq);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const Perturbations& P = sc.perturbations;
+  TrialDraw d;
+  d.lateral_velocity = P.lateral_velocity_std * N(rng);
+  for (int k = 0; k < 3; ++k) d.release_offset(k) = P.release_position_std * N(rng);
+  d.speed_scale = 1.0 + P.release_speed_std * N(rng);
+  for (int k = 0; k < 3; ++k) d.spin_offset(k) = P.release_spin_std * N(rng);
+  d.restitution = std::clamp(sc.world.ball.restitution + P.restitution_std * N(rng), 0.0, 1.0);
+  d.friction = std::max(0.0, sc.world.ball.friction + P.friction_std * N(rng));
+  d.camera_noise_std = std::clamp(sc.camera.noise_std + P.camera_noise_std * N(rng), 0.0, 36.0);
+  d.extra_latency = static_cast<int>(rng() % static_cast<std::uint64_t>(P.extra_latency_max + 1));
+  return d;
+}
+
 void TrialLog::resize(Eigen::Index n, Eigen::Index joints) {
   t.conservativeResize(n);
   ball_true.conservativeResize(n, 3);
@@ -66,8 +84,17 @@ void TrialLog::resize(Eigen::Index n, Eigen::Index joints) {
 TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
                       const TrialOptions& opt) {
   validate(sc);
+  const TrialDraw draw = draw_perturbations(sc, seed);
   WorldOptions wo = sc.world;
   wo.q_initial = plan.q_standby;
+  wo.release.position += draw.release_offset;
+  wo.release.velocity *= draw.speed_scale;
+  wo.release.spin = wo.release.spin * draw.speed_scale + draw.spin_offset;  // a chute's rolling spin scales too
+  wo.ball.restitution = draw.restitution;
+  wo.ball.friction = draw.friction;
+  wo.bounce_lateral_velocity = draw.lateral_velocity;
+  if (wo.release.position.z() < wo.table.top_z + wo.ball.radius)
+    wo.release.position.z() = wo.table.top_z + wo.ball.radius;
   World world(hand, wo);
   const Camera camera = Camera::high_speed_default(sc.camera.width, sc.camera.height);
   Renderer renderer(camera);
@@ -75,9 +102,11 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   bo.ball_radius = sc.world.ball.radius;
   BlobTracker tracker(camera, bo);
   PhaseController controller(plan, hand, sc.control);
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(seed);                                       // sensor noise
+  std::mt19937_64 drop_rng(seed ^ 0x64726f7066726d73ull);          // dropped frames
+  std::uniform_real_distribution<double> U(0.0, 1.0);
   RenderOptions ro;
-  ro.noise_std = sc.camera.noise_std;
+  ro.noise_std = draw.camera_noise_std;
   ro.rng = &rng;
   ro.exposure = sc.camera.exposure;
   std::vector<std::uint8_t> image(renderer.image_size());
@@ -96,9 +125,10 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   const int n = static_cast<int>(std::lround(sc.duration / dt));
   TrialResult r;
   r.seed = seed;
+  r.draw = draw;
   if (opt.log) r.log.resize(n, hand.n_joints());
   std::deque<Eigen::VectorXd> pending;  // commands waiting out the latency
-  for (int i = 0; i < sc.control.latency_ticks; ++i) pending.push_back(plan.q_standby);
+  for (int i = 0; i < sc.control.latency_ticks + draw.extra_latency; ++i) pending.push_back(plan.q_standby);
 
   // Referee state.
   bool contact = false, crossed_line2 = false, between_fingers = false;
@@ -122,7 +152,10 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
     if (opt.time_stages) r.times.render.push_back(us_since(t0));
 
     t0 = Clock::now();
-    const BallMeasurement m = tracker.update(image.data(), camera.width(), camera.height());
+    const bool dropped = sc.perturbations.dropped_frames > 0 && U(drop_rng) < sc.perturbations.dropped_frames;
+    BallMeasurement m;  // a dropped frame never reaches the tracker
+    if (dropped) ++r.dropped_frames;
+    else m = tracker.update(image.data(), camera.width(), camera.height());
     if (opt.time_stages) r.times.track.push_back(us_since(t0));
 
     t0 = Clock::now();
@@ -148,6 +181,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
 
     // Referee.
     if (ball.x() <= sc.control.x2) crossed_line2 = true;
+    if (std::isnan(r.lateral_deviation) && ball.x() <= sc.planner.x_c) r.lateral_deviation = ball.y();
     const auto contacts = world.contacts();
     std::set<int> fingers;
     bool hand_touch = false, table_touch = false;

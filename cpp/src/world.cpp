@@ -53,6 +53,7 @@ void check_options(const WorldOptions& o) {
     throw std::invalid_argument("table extents must be finite, x_max > x_min, y_half > 0");
   pos(o.dt, "dt");
   check_finite3(o.gravity, "gravity");
+  if (!std::isfinite(o.bounce_lateral_velocity)) throw std::invalid_argument("bounce_lateral_velocity must be finite");
   check_finite3(o.release.position, "release.position");
   check_finite3(o.release.velocity, "release.velocity");
   check_finite3(o.release.spin, "release.spin");
@@ -255,6 +256,7 @@ void World::reset() {
   // a reset run differ from the first one.
   build();
   steps_ = 0;
+  bounced_ = false;
   set_hand_state(options_.q_initial);
   const Release& r = options_.release;
   set_ball(r.position, r.velocity, r.spin);
@@ -299,7 +301,12 @@ void World::resolve_table() {
   surface.spinning_friction = b.spinning_friction;
   BallState state{ball_position(), ball_velocity(), ball_spin()};
   bt_->table_contact = resolve_table_contact(state, surface, b.mass, b.radius, options_.dt, -options_.gravity.z());
-  if (bt_->table_contact.touching) set_ball(state.position, state.velocity, state.spin);
+  if (!bt_->table_contact.touching) return;
+  if (!bounced_ && state.velocity.z() > 0) {
+    bounced_ = true;
+    state.velocity.y() += options_.bounce_lateral_velocity;
+  }
+  set_ball(state.position, state.velocity, state.spin);
 }
 
 void World::set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, const Eigen::Vector3d& spin) {

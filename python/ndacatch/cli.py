@@ -115,6 +115,33 @@ def cmd_catch(args) -> int:
     return 0
 
 
+def cmd_campaign(args) -> int:
+    from ndacatch import campaign  # noqa: PLC0415
+
+    try:
+        s = campaign.run_campaign(args.scenario, args.trials, args.seed, args.out, mode=args.mode,
+                                  workers=args.workers, scheduler=args.scheduler, progress=not args.quiet)
+        png = campaign.plot_report(args.out)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+    print(campaign.format_summary(s))
+    print(f"wrote {Path(args.out) / campaign.RECORDS}, {Path(args.out) / campaign.SUMMARY}, {png}")
+    return 0
+
+
+def cmd_report(args) -> int:
+    from ndacatch import campaign  # noqa: PLC0415
+
+    records = campaign.read_records(args.dir)
+    if not records:
+        raise CliError(f"no trial records in {args.dir}")
+    s = campaign.write_summary(args.dir, records)
+    png = campaign.plot_report(args.dir)
+    print(campaign.format_summary(s))
+    print(f"wrote {Path(args.dir) / campaign.SUMMARY}, {png}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ndacatch", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -135,6 +162,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="out/catch", help="output directory (default out/catch)")
     p.add_argument("--no-plots", action="store_true", help="only trial.json")
     p.set_defaults(func=cmd_catch)
+
+    p = sub.add_parser("campaign", help="many throws of a scenario: records, summary, report")
+    p.add_argument("--scenario", help="scenario TOML (default: the built-in paper.toml)")
+    p.add_argument("--trials", type=int, default=100, help="number of trials (default 100)")
+    p.add_argument("--seed", type=int, default=0, help="seed of trial 0; trial i uses seed + i (default 0)")
+    p.add_argument("--mode", choices=["paper", "predictive"], help="override the scenario's mode")
+    p.add_argument("--workers", type=int, default=1, help="local worker processes (default 1)")
+    p.add_argument("--scheduler", help="Dask scheduler address (default: $DASK_SCHEDULER_ADDRESS, else local)")
+    p.add_argument("--out", default="out/campaign", help="output directory (default out/campaign)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_campaign)
+
+    p = sub.add_parser("report", help="redraw a campaign's summary and report from its records")
+    p.add_argument("dir", help="campaign directory (with trials.jsonl)")
+    p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("plan", help="plan the catching grasps of seed 000 (21 candidates on line 3)")
     p.add_argument("--urdf", help="hand URDF (default: the built-in NDA Hand)")

@@ -37,6 +37,22 @@ struct ControlSettings {
   double hold_time = 0.5;         // s after first contact that "caught" is judged on
 };
 
+// Per-trial random spreads, each drawn from the trial's seed (all default 0:
+// the nominal throw). Normal distributions with these standard deviations,
+// except dropped_frames (a probability per frame) and extra_latency_max
+// (a uniform integer 0..max of extra ticks).
+struct Perturbations {
+  double lateral_velocity_std = 0.0;  // m/s added along y at the bounce
+  double release_position_std = 0.0;  // m, per axis
+  double release_speed_std = 0.0;     // relative, scales the release velocity
+  double release_spin_std = 0.0;      // rad/s, per axis
+  double restitution_std = 0.0;       // of the ball (clamped to [0, 1])
+  double friction_std = 0.0;          // of the ball (clamped to >= 0)
+  double camera_noise_std = 0.0;      // gray levels added to the camera's noise (clamped >= 0)
+  double dropped_frames = 0.0;        // probability that a frame yields no measurement
+  int extra_latency_max = 0;          // ticks
+};
+
 struct Scenario {
   std::string name = "paper";
   std::string mode = "paper";   // "paper" (the seed's strategy); "predictive" comes later
@@ -45,6 +61,7 @@ struct Scenario {
   CameraSettings camera;
   ControlSettings control;
   PlannerOptions planner;
+  Perturbations perturbations;
   double duration = 1.2;        // s of simulated time per trial
 };
 

@@ -49,6 +49,22 @@ struct StageTimes {  // per tick, microseconds
   std::vector<double> physics, render, track, control;
 };
 
+// What one trial drew from its seed (scenario perturbations); the nominal
+// throw when every spread is 0.
+struct TrialDraw {
+  double lateral_velocity = 0.0;                             // m/s along y at the bounce
+  Eigen::Vector3d release_offset = Eigen::Vector3d::Zero();  // m
+  double speed_scale = 1.0;
+  Eigen::Vector3d spin_offset = Eigen::Vector3d::Zero();     // rad/s
+  double restitution = NAN, friction = NAN;                  // of the ball
+  double camera_noise_std = NAN;                             // gray levels
+  int extra_latency = 0;                                     // ticks
+};
+
+// The draw of trial `seed`: a fixed number of draws from its own stream, so a
+// spread set to 0 does not shift the others.
+TrialDraw draw_perturbations(const Scenario& scenario, std::uint64_t seed);
+
 struct TrialResult {
   std::string outcome = "missed";
   std::string detail;
@@ -59,6 +75,9 @@ struct TrialResult {
   double sigma_planned = NAN, sigma_achieved = NAN;
   Eigen::Vector3d catch_point = Eigen::Vector3d::Constant(NAN);
   std::vector<int> fingers_holding;  // at the judging time
+  TrialDraw draw;
+  double lateral_deviation = NAN;  // true y of the ball where it crossed line 3 (m)
+  int dropped_frames = 0;
   double duration = 0.0;             // simulated seconds
   TrialLog log;
   StageTimes times;

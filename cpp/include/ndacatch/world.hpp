@@ -62,6 +62,9 @@ struct WorldOptions {
   double dt = 1e-3;  // one Bullet step per tick
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   Eigen::VectorXd q_initial;  // empty: the middle of the joint ranges
+  // Sideways velocity (m/s, along y) the first table bounce gives the ball: the
+  // seed's failure cause, a rubber ball's bounce leaving the vertical plane.
+  double bounce_lateral_velocity = 0.0;
 };
 
 struct WorldContact {
@@ -113,6 +116,7 @@ class World {
   std::vector<int> joint_link_;  // bullet link index of each hand joint
   Eigen::VectorXd joint_inertia_;  // effective inertia about each joint axis (kg m^2)
   long steps_ = 0;
+  bool bounced_ = false;  // the first table impact happened
 };
 
 }  // namespace ndacatch

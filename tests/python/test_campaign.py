@@ -1,0 +1,98 @@
+"""Campaigns: records written as trials finish, resumption, executors, the summary."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from ndacatch import campaign
+from ndacatch.catching import SCENARIO_DIR
+
+LATERAL = SCENARIO_DIR / "lateral.toml"
+
+
+@pytest.mark.parametrize("k,n,lo,hi", [
+    (5, 10, 0.2366, 0.7634),  # textbook values (Newcombe 1998 / Wilson 1927)
+    (0, 10, 0.0, 0.2775),
+    (10, 10, 0.7225, 1.0),
+    (15, 20, 0.5313, 0.8881),
+    (81, 263, 0.2553, 0.3662),
+])
+def test_wilson_interval(k, n, lo, hi):
+    w = campaign.wilson95(k, n)
+    assert w[0] == pytest.approx(lo, abs=1e-4) and w[1] == pytest.approx(hi, abs=1e-4)
+
+
+def _records(out):
+    return sorted(campaign.read_records(out), key=lambda r: r["trial"])
+
+
+def test_records_summary_and_resume(tmp_path):
+    out = tmp_path / "c"
+    s = campaign.run_campaign(LATERAL, 6, 100, out, workers=1, progress=False)
+    recs = _records(out)
+    assert [r["trial"] for r in recs] == list(range(6)) and [r["seed"] for r in recs] == list(range(100, 106))
+    for r in recs:
+        assert r["outcome"] in campaign_outcomes()
+        assert set(r["perturbations"]) >= {"lateral_velocity", "release_offset", "restitution"}
+    assert s["trials"] == 6 and s["caught"] == sum(r["outcome"] == "caught" for r in recs)
+    assert json.loads((out / campaign.SUMMARY).read_text())["wilson95"] == list(campaign.wilson95(s["caught"], 6))
+    # A kill in the middle of a write leaves a partial line; two records are lost.
+    lines = (out / campaign.RECORDS).read_text().splitlines()
+    (out / campaign.RECORDS).write_text("\n".join(lines[:3]) + "\n" + lines[3][:25])
+    campaign.run_campaign(LATERAL, 6, 100, out, workers=1, progress=False)
+    again = _records(out)
+    assert [r["trial"] for r in again] == list(range(6))  # every trial exactly once
+    assert again == recs  # and the same records
+
+
+def campaign_outcomes():
+    from ndacatch import OUTCOMES
+
+    return OUTCOMES
+
+
+def test_same_records_from_1_and_2_workers_and_dask(tmp_path):
+    campaign.run_campaign(LATERAL, 6, 7, tmp_path / "one", workers=1, progress=False)
+    campaign.run_campaign(LATERAL, 6, 7, tmp_path / "two", workers=2, progress=False)
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        campaign.run_campaign(LATERAL, 6, 7, tmp_path / "dask", scheduler=cluster.scheduler_address, progress=False)
+    one = _records(tmp_path / "one")
+    assert one == _records(tmp_path / "two") == _records(tmp_path / "dask")
+
+
+def test_a_killed_campaign_resumes_with_every_trial_once(tmp_path):
+    out = tmp_path / "k"
+    cmd = [sys.executable, "-m", "ndacatch", "campaign", "--scenario", str(LATERAL), "--trials", "12", "--seed", "3",
+           "--workers", "2", "--quiet", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and len(campaign.read_records(out)) < 3:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)  # the campaign and its workers, mid-trial
+    proc.wait()
+    assert 0 < len(campaign.read_records(out)) < 12
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    trials = [r["trial"] for r in campaign.read_records(out)]
+    assert sorted(trials) == list(range(12))
+
+
+def test_report_and_bad_arguments(tmp_path, capsys):
+    from ndacatch import cli
+
+    out = tmp_path / "r"
+    assert cli.main(["campaign", "--scenario", str(LATERAL), "--trials", "4", "--quiet", "--out", str(out)]) == 0
+    assert cli.main(["report", str(out)]) == 0
+    assert (out / "report.png").read_bytes()[:4] == b"\x89PNG"
+    assert "caught" in capsys.readouterr().out
+    assert cli.main(["report", str(tmp_path / "empty")]) == 2
+    with pytest.raises(ValueError, match="trials"):
+        campaign.run_campaign(LATERAL, 0, 0, tmp_path / "x")
+    with pytest.raises(ValueError, match="mode"):
+        campaign.run_campaign(LATERAL, 2, 0, tmp_path / "x", mode="magic")
