@@ -70,6 +70,9 @@ add_library(ndacatch_sim STATIC cpp/src/actuator.cpp cpp/src/table_bounce.cpp cp
 target_link_libraries(ndacatch_sim PUBLIC ndacatch_kinematics PRIVATE PkgConfig::BT64)
 target_compile_options(ndacatch_sim PRIVATE -Wall -Wextra)
 
+# --- estimation: the ball-state estimator (math, the sim layer's impact model) ---------
+include(cmake/estimator.cmake)
+
 # --- vision: math, OpenCV core + imgproc (Debian's lean pair has no CMake config) ----
 include(cmake/vision.cmake)
 
@@ -85,7 +88,7 @@ add_library(ndacatch_trial STATIC
   cpp/src/world_scene.cpp
   cpp/src/trial.cpp
 )
-target_link_libraries(ndacatch_trial PUBLIC ndacatch_planning ndacatch_sim ndacatch_vision
+target_link_libraries(ndacatch_trial PUBLIC ndacatch_planning ndacatch_sim ndacatch_vision ndacatch_estimation
                       PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(ndacatch_trial PRIVATE -Wall -Wextra)
 

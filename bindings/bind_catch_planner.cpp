@@ -13,6 +13,7 @@ void init_catch_planner(py::module_& m) {
       .def_readwrite("x_c", &PlannerOptions::x_c)
       .def_readwrite("y_c", &PlannerOptions::y_c)
       .def_readwrite("z_c", &PlannerOptions::z_c)
+      .def_readwrite("y_extra", &PlannerOptions::y_extra)
       .def_readwrite("primary_angles_deg", &PlannerOptions::primary_angles_deg)
       .def_readwrite("offset_limit_deg", &PlannerOptions::offset_limit_deg)
       .def_readwrite("model", &PlannerOptions::model)
@@ -23,6 +24,7 @@ void init_catch_planner(py::module_& m) {
       .def_readwrite("max_evaluations", &PlannerOptions::max_evaluations);
 
   py::class_<CatchCandidate>(m, "_CatchCandidate")
+      .def_readonly("y_c", &CatchCandidate::y_c)
       .def_readonly("z_c", &CatchCandidate::z_c)
       .def_readonly("ball_center", &CatchCandidate::ball_center)
       .def_readonly("feasible", &CatchCandidate::feasible)

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -66,6 +67,64 @@ Blob blob_of(const cv::Mat& mask, cv::Point origin, cv::Size image) {
   return b;
 }
 
+// Blob statistics of the pixels of gray(win) on the ball's side of the
+// threshold, without a mask: one pass of integer sums (exact), then the same
+// moments cv::moments(mask, true) gives.
+Blob window_blob(const cv::Mat& gray, const cv::Rect& win, int thresh, bool bright) {
+  Blob b;
+  std::int64_t n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  bool left = false, right = false, top = false, bottom = false;
+  const int w = win.width, h = win.height;
+  for (int j = 0; j < h; ++j) {
+    const std::uint8_t* row = gray.ptr<std::uint8_t>(win.y + j) + win.x;
+    // Per row: count, sum of x, sum of x^2 (fits in int32 for any row).
+    int c = 0, s1 = 0, s2 = 0;
+    if (bright) {
+      for (int i = 0; i < w; ++i) {
+        const int m = row[i] > thresh;
+        c += m, s1 += m * i, s2 += m * i * i;
+      }
+    } else {
+      for (int i = 0; i < w; ++i) {
+        const int m = row[i] <= thresh;
+        c += m, s1 += m * i, s2 += m * i * i;
+      }
+    }
+    if (c == 0) continue;
+    n += c, sx += s1, sxx += s2, sy += static_cast<std::int64_t>(c) * j;
+    syy += static_cast<std::int64_t>(c) * j * j, sxy += static_cast<std::int64_t>(s1) * j;
+    top = top || j == 0;
+    bottom = bottom || j == h - 1;
+    const bool l = bright ? row[0] > thresh : row[0] <= thresh;
+    const bool r = bright ? row[w - 1] > thresh : row[w - 1] <= thresh;
+    left = left || l;
+    right = right || r;
+  }
+  b.area = static_cast<double>(n);
+  if (n == 0) return b;
+  const double m00 = b.area, xm = sx / m00, ym = sy / m00;
+  b.centroid << xm + 0.5 + win.x, ym + 0.5 + win.y;
+  const double mu20 = sxx - xm * sx, mu11 = sxy - xm * sy, mu02 = syy - ym * sy;
+  b.cov << mu20 / m00 + 1.0 / 12, mu11 / m00, mu11 / m00, mu02 / m00 + 1.0 / 12;
+  const bool at_left = win.x == 0, at_top = win.y == 0;
+  const bool at_right = win.x + w == gray.cols, at_bottom = win.y + h == gray.rows;
+  b.touches_image = (left && at_left) || (right && at_right) || (top && at_top) || (bottom && at_bottom);
+  b.touches_window = (left && !at_left) || (right && !at_right) || (top && !at_top) || (bottom && !at_bottom);
+  return b;
+}
+
+// Both generalised eigenvalues l of (M, E) (det(M - l E) = 0; M, E symmetric
+// 2 x 2, E positive definite), in closed form.
+Eigen::Vector2d generalized_eigenvalues(const Eigen::Matrix2d& M, const Eigen::Matrix2d& E) {
+  const double a = E.determinant(), b = -(M(0, 0) * E(1, 1) + M(1, 1) * E(0, 0) - 2 * M(0, 1) * E(0, 1)),
+               c = M.determinant();
+  const double disc = std::sqrt(std::max(0.0, b * b - 4 * a * c));
+  // The root of larger magnitude without cancellation, the other from the product.
+  const double q = -0.5 * (b + (b >= 0 ? disc : -disc));
+  const double l1 = q / a, l2 = q != 0 ? c / q : 0.0;
+  return Eigen::Vector2d(std::min(l1, l2), std::max(l1, l2));
+}
+
 // What the camera model expects under a blob centroid: the ball centred on
 // the plane, its image, and the image of its centre.
 struct Expected {
@@ -85,18 +144,21 @@ struct BlobTracker::Impl {
   Eigen::Vector2d last = Eigen::Vector2d::Zero(), prev = Eigen::Vector2d::Zero();
   cv::Mat gray, mask, isolated;
   std::vector<std::vector<cv::Point>> contours;
+  std::vector<std::uint8_t> col_extreme;  // per column: brightest (Bright) or darkest (Dark) candidate row pixel
 
   Impl(const Camera& c, const BlobTrackerOptions& o) : camera(c), opt(o) {}
 
   int thresh_type() const { return opt.polarity == Polarity::Bright ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV; }
 
-  Expected expect(const Eigen::Vector2d& centroid) const {
+  // rough: one step without the bias correction (enough for a window size).
+  Expected expect(const Eigen::Vector2d& centroid, bool rough = false) const {
     Expected e;
     Eigen::Vector2d p = centroid;
     // Fixed point: find the centre image p whose ball (on the plane) has its
     // ellipse centroid at the measured centroid. The offset changes slowly
     // with p, so three steps reach << 0.01 px.
-    const int steps = opt.correct_bias ? 3 : 1;
+    const bool correct = opt.correct_bias && !rough;
+    const int steps = correct ? 3 : 1;
     for (int it = 0; it < steps; ++it) {
       const auto X = intersect_plane(camera.ray(p.x(), p.y()), opt.plane_point, opt.plane_normal);
       if (!X) return e;
@@ -104,9 +166,9 @@ struct BlobTracker::Impl {
       if (!s.valid) return e;
       e.world = *X;
       e.image = s;
-      if (opt.correct_bias) p = centroid - (s.center - s.center_image);
+      if (correct) p = centroid - (s.center - s.center_image);
     }
-    if (opt.correct_bias) {  // the ball under the final p
+    if (correct) {  // the ball under the final p
       const auto X = intersect_plane(camera.ray(p.x(), p.y()), opt.plane_point, opt.plane_normal);
       if (!X) return e;
       e.image = camera.sphere_image(*X, opt.ball_radius);
@@ -139,8 +201,7 @@ struct BlobTracker::Impl {
     // Both generalised eigenvalues of (measured, expected) second moments
     // equal the area ratio for a ball's ellipse at another distance; a cut or
     // merged blob breaks that.
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> ges(b.cov, e.image.covariance(), Eigen::EigenvaluesOnly);
-    const Eigen::Vector2d l = ges.eigenvalues() / r;
+    const Eigen::Vector2d l = generalized_eigenvalues(b.cov, e.image.covariance()) / r;
     const double shape_err = std::max(std::abs(l(0) - 1), std::abs(l(1) - 1));
     const double c_area = std::clamp(1.0 - std::abs(r - 1) / 0.3, 0.0, 1.0);
     const double c_shape = std::clamp(1.0 - shape_err / 0.3, 0.0, 1.0);
@@ -162,7 +223,7 @@ struct BlobTracker::Impl {
   // Fast path: threshold + moments in a window around the prediction.
   BallMeasurement track_window(const Eigen::Vector2d& pred) {
     BallMeasurement none;
-    const Expected e = expect(pred);
+    const Expected e = expect(pred, true);
     if (!e.ok) return none;
     const Eigen::Vector2d h = e.image.half_extent() * 1.3 + Eigen::Vector2d::Constant(opt.window_margin);
     const cv::Rect image_rect(0, 0, gray.cols, gray.rows);
@@ -170,16 +231,57 @@ struct BlobTracker::Impl {
     const int x1 = static_cast<int>(std::ceil(pred.x() + h.x())), y1 = static_cast<int>(std::ceil(pred.y() + h.y()));
     const cv::Rect win = cv::Rect(x0, y0, x1 - x0, y1 - y0) & image_rect;
     if (win.width < 3 || win.height < 3) return none;
-    cv::threshold(gray(win), mask, opt.threshold, 255, thresh_type());
-    return evaluate(blob_of(mask, win.tl(), gray.size()));
+    return evaluate(window_blob(gray, win, static_cast<int>(std::floor(opt.threshold)), opt.polarity == Polarity::Bright));
   }
 
-  // Whole frame: threshold + contours; each plausible contour is isolated
-  // (filled into its own mask, ANDed with the threshold) and scored.
+  // The smallest rectangle holding every pixel on the ball's side of the
+  // threshold (empty when there is none), from per-row and per-column
+  // extrema (vectorised loops).
+  cv::Rect candidates() {
+    const int W = gray.cols, H = gray.rows, t = static_cast<int>(std::floor(opt.threshold));
+    const bool bright = opt.polarity == Polarity::Bright;
+    col_extreme.assign(W, bright ? 0 : 255);
+    int ya = -1, yb = -1;
+    for (int j = 0; j < H; ++j) {
+      const std::uint8_t* row = gray.ptr<std::uint8_t>(j);
+      std::uint8_t* col = col_extreme.data();
+      bool hit;
+      if (bright) {
+        std::uint8_t m = 0;
+        for (int i = 0; i < W; ++i) m = std::max(m, row[i]);
+        hit = m > t;
+        if (hit)
+          for (int i = 0; i < W; ++i) col[i] = std::max(col[i], row[i]);
+      } else {
+        std::uint8_t m = 255;
+        for (int i = 0; i < W; ++i) m = std::min(m, row[i]);
+        hit = m <= t;
+        if (hit)
+          for (int i = 0; i < W; ++i) col[i] = std::min(col[i], row[i]);
+      }
+      if (hit) {
+        if (ya < 0) ya = j;
+        yb = j;
+      }
+    }
+    if (ya < 0) return {};
+    int xa = 0, xb = W - 1;
+    const auto pass = [&](int i) { return bright ? col_extreme[i] > t : col_extreme[i] <= t; };
+    while (!pass(xa)) ++xa;
+    while (!pass(xb)) --xb;
+    // One pixel of margin so that no contour is cut by the rectangle.
+    return cv::Rect(xa - 1, ya - 1, xb - xa + 3, yb - ya + 3) & cv::Rect(0, 0, W, H);
+  }
+
+  // Whole frame: threshold + contours, inside the rectangle of candidate
+  // pixels; each plausible contour is isolated (filled into its own mask,
+  // ANDed with the threshold) and scored.
   BallMeasurement acquire() {
-    cv::threshold(gray, mask, opt.threshold, 255, thresh_type());
+    const cv::Rect roi = candidates();
+    if (roi.empty()) return {};
+    cv::threshold(gray(roi), mask, opt.threshold, 255, thresh_type());
     contours.clear();
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
     BallMeasurement best;
     const int max_candidates = 64;  // noise can make many specks: score only the biggest
     if (static_cast<int>(contours.size()) > max_candidates)
@@ -201,11 +303,16 @@ struct BlobTracker::Impl {
       const double perimeter = cv::arcLength(c, true);
       const double circularity = perimeter > 0 ? 4 * M_PI * cv::contourArea(c) / (perimeter * perimeter) : 0;
       if (circularity < 0.5) continue;
-      isolated.create(box.size(), CV_8U);
-      isolated.setTo(0);
-      cv::drawContours(isolated, contours, k, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0, -box.tl());
-      cv::bitwise_and(isolated, mask(box), isolated);
-      Blob b = blob_of(isolated, box.tl(), gray.size());
+      Blob b;
+      if (contours.size() == 1) {  // alone: its filled contour holds every candidate pixel of its box
+        b = window_blob(gray, box, static_cast<int>(std::floor(opt.threshold)), opt.polarity == Polarity::Bright);
+      } else {
+        isolated.create(box.size(), CV_8U);
+        isolated.setTo(0);
+        cv::drawContours(isolated, contours, k, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0, -box.tl());
+        cv::bitwise_and(isolated, mask(box - roi.tl()), isolated);
+        b = blob_of(isolated, box.tl(), gray.size());
+      }
       b.touches_window = false;  // the box is the contour's own extent
       const BallMeasurement m = evaluate(b);
       if ((m.found && (!best.found || m.confidence > best.confidence)) ||

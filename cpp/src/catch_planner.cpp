@@ -118,6 +118,8 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
     if (!std::isfinite(a)) throw std::invalid_argument("primary_angles_deg must be finite");
   for (double z : o.z_c)
     if (!std::isfinite(z)) throw std::invalid_argument("z_c values must be finite");
+  for (double y : o.y_extra)
+    if (!std::isfinite(y)) throw std::invalid_argument("y_extra values must be finite");
 }
 
 // Maximise sigma from x0 within the box |x_i| <= bound, subject to violation <= 0.
@@ -185,15 +187,21 @@ CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options
   const PlannerOptions& o = plan.options;
   const int m = hand.n_fingers(), n = 2 * m;
   const double bound = o.offset_limit_deg * kDeg;
-  // Warm start from the middle of the joint ranges.
   const Eigen::MatrixX2d L = hand.joint_limits();
-  Eigen::VectorXd warm = (L.col(0) + L.col(1)) / 2;
-  Eigen::VectorXd previous_best;
+  std::vector<double> ys{o.y_c};
+  ys.insert(ys.end(), o.y_extra.begin(), o.y_extra.end());
+  Eigen::VectorXd warm, previous_best;
 
-  for (double z : o.z_c) {
+  for (std::size_t row = 0; row < ys.size() * o.z_c.size(); ++row) {
+    const double y = ys[row / o.z_c.size()], z = o.z_c[row % o.z_c.size()];
+    if (row % o.z_c.size() == 0) {  // each lateral row starts from the middle of the joint ranges
+      warm = (L.col(0) + L.col(1)) / 2;
+      previous_best.resize(0);
+    }
     CatchCandidate c;
+    c.y_c = y;
     c.z_c = z;
-    c.ball_center = Eigen::Vector3d(o.x_c, o.y_c, z);
+    c.ball_center = Eigen::Vector3d(o.x_c, y, z);
     // The primary grasp gets every IK start; the optimiser's steps are small,
     // so the warm start (and one spare) suffice there.
     GraspProblem first(hand, o, c.ball_center, warm, -1);

@@ -21,8 +21,9 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
-PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings)
-    : plan_(plan), hand_(hand), s_(settings) {
+PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
+                                 bool predictive)
+    : plan_(plan), hand_(hand), s_(settings), predictive_(predictive) {
   bool any = false;
   for (const auto& c : plan.candidates) any |= c.feasible;
   if (!any) throw std::invalid_argument("the plan has no feasible catching candidate");
@@ -38,12 +39,13 @@ void PhaseController::reset() {
   recent_.clear();
 }
 
-int PhaseController::nearest_candidate(double z) const {
+int PhaseController::nearest_candidate(double y, double z) const {
   int best = -1;
   double d_best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(plan_.candidates.size()); ++i) {
-    if (!plan_.candidates[i].feasible) continue;
-    const double d = std::abs(plan_.candidates[i].z_c - z);  // beyond the range: the end candidate
+    const CatchCandidate& c = plan_.candidates[i];
+    if (!c.feasible || (!predictive_ && c.y_c != plan_.options.y_c)) continue;
+    const double d = std::hypot(c.y_c - y, c.z_c - z);  // beyond the range: the nearest edge candidate
     if (d < d_best) {
       d_best = d;
       best = i;
@@ -75,6 +77,19 @@ double PhaseController::velocity_x() const {
   return den > 0 ? (n * stx - st * sx) / den : NAN;
 }
 
+void PhaseController::aim(const BallObservation& m) {
+  if (!m.prediction_valid || !std::isfinite(m.t_cross) || !m.yz_cross.allFinite()) return;
+  events_.y_pred = m.yz_cross.x();
+  events_.z_pred = m.yz_cross.y();
+  const int c = nearest_candidate(m.yz_cross.x(), m.yz_cross.y());
+  if (c != events_.candidate) {
+    events_.candidate = c;
+    preshape_ = opened(plan_.candidates[c].q_goal, s_.preshape_open_deg * kDeg);
+    targets_ = preshape_;
+  }
+  if (phase_ == Phase::Catching) events_.t_arrival = m.t_cross;
+}
+
 const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
   if (m.found) {
     if (!m.position.allFinite()) throw std::invalid_argument("measurement position is not finite");
@@ -89,25 +104,29 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       if (m.found && approaching && x <= s_.x1) {
         events_.t_line1 = m.t;
         events_.z1 = z;
-        events_.candidate_line1 = events_.candidate = nearest_candidate(z);
+        events_.candidate_line1 = events_.candidate = nearest_candidate(plan_.options.y_c, z);
         preshape_ = opened(plan_.candidates[events_.candidate].q_goal, s_.preshape_open_deg * kDeg);
         targets_ = preshape_;
         phase_ = Phase::Preshape;
+        if (predictive_) aim(m);
       }
       break;
     case Phase::Preshape:
+      if (predictive_) aim(m);
       if (m.found && x <= s_.x2) {
         events_.t_line2 = m.t;
         events_.z2 = z;
-        events_.candidate = nearest_candidate(z);
+        if (!predictive_) events_.candidate = nearest_candidate(plan_.options.y_c, z);
         events_.vx_line2 = vx;
         events_.t_arrival = approaching ? m.t + (x - plan_.x3) / -vx : m.t;
         preshape_ = opened(plan_.candidates[events_.candidate].q_goal, s_.preshape_open_deg * kDeg);
         targets_ = preshape_;
         phase_ = Phase::Catching;
+        if (predictive_) aim(m);
       }
       break;
     case Phase::Catching:
+      if (predictive_ && std::isnan(events_.t_close)) aim(m);
       if (std::isnan(events_.t_close) && m.t >= events_.t_arrival - s_.close_lead) {
         events_.t_close = m.t;
         targets_ = plan_.candidates[events_.candidate].q_goal;

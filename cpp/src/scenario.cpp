@@ -130,6 +130,9 @@ Scenario from_table(const toml::table& root) {
   cam.number("rate_hz", s.camera.rate_hz);
   cam.number("noise_std", s.camera.noise_std);
   cam.number("exposure", s.camera.exposure);
+  cam.vec3("stereo_eye", s.camera.stereo_eye);
+  cam.vec3("stereo_target", s.camera.stereo_target);
+  cam.number("stereo_fov_deg", s.camera.stereo_fov_deg);
   for (Reader& o : cam.tables("occluders")) {
     Occluder occ;
     o.vec3("center", occ.center);
@@ -175,6 +178,10 @@ Scenario from_table(const toml::table& root) {
   pl.number("z_min", z_min);
   pl.number("z_max", z_max);
   pl.number("z_step", z_step);
+  double y_min = 0.0, y_max = 0.0, y_step = 0.01;  // lateral rows (predictive mode); default only y = 0
+  pl.number("y_min", y_min);
+  pl.number("y_max", y_max);
+  pl.number("y_step", y_step);
   pl.number("offset_limit_deg", s.planner.offset_limit_deg);
   pl.number("standby_open_deg", s.planner.standby_open_deg);
   pl.number("ball_speed_x", s.planner.ball_speed_x);
@@ -184,6 +191,12 @@ Scenario from_table(const toml::table& root) {
   if (n > 1000) fail("planner", "more than 1000 candidates");
   s.planner.z_c.clear();
   for (int i = 0; i < n; ++i) s.planner.z_c.push_back(z_min + i * z_step);
+  if (!(y_step > 0) || !(y_max >= y_min) || y_min > 0 || y_max < 0)
+    fail("planner", "needs y_step > 0 and y_min <= 0 <= y_max");
+  s.planner.y_extra.clear();
+  for (double y = y_min; y <= y_max + 1e-9; y += y_step)
+    if (std::abs(y) > 1e-9) s.planner.y_extra.push_back(y);
+  if (s.planner.y_extra.size() > 50) fail("planner", "more than 50 lateral rows");
   s.planner.ball_radius = s.world.ball.radius;
   s.planner.x2 = s.control.x2;
   r.finish();
@@ -206,6 +219,9 @@ void validate(const Scenario& s) {
     fail("camera", "width and height must be in [16, 4096]");
   if (s.camera.noise_std < 0 || s.camera.noise_std > 36) fail("camera.noise_std", "must be in [0, 36] gray levels");
   if (s.camera.exposure < 0 || s.camera.exposure > 0.01) fail("camera.exposure", "must be in [0, 0.01] s");
+  if ((s.camera.stereo_eye - s.camera.stereo_target).norm() < 0.05)
+    fail("camera.stereo_eye", "must be away from stereo_target");
+  if (!(s.camera.stereo_fov_deg > 5 && s.camera.stereo_fov_deg < 120)) fail("camera.stereo_fov_deg", "must be in (5, 120)");
   if (c.latency_ticks < 1 || c.latency_ticks > 100) fail("control.latency_ticks", "must be in [1, 100]");
   if (c.hold_time <= 0 || c.hold_time > 10) fail("control.hold_time", "must be in (0, 10] s");
   if (c.close_lead < 0 || c.close_lead > 0.2) fail("control.close_lead", "must be in [0, 0.2] s");

@@ -6,12 +6,14 @@
 #include <random>
 #include <set>
 
+#include "ndacatch/ball_estimator.hpp"
 #include "ndacatch/blob_tracker.hpp"
 #include "ndacatch/camera.hpp"
 #include "ndacatch/grasp_matrix.hpp"
 #include "ndacatch/manipulability.hpp"
 #include "ndacatch/phase_controller.hpp"
 #include "ndacatch/render.hpp"
+#include "ndacatch/triangulation.hpp"
 #include "ndacatch/world.hpp"
 #include "ndacatch/world_scene.hpp"
 
@@ -50,6 +52,40 @@ double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eig
   } catch (const std::invalid_argument&) {
     return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
   }
+}
+
+// One camera of the trial: its renderer, tracker, image and latest measurement.
+struct Eye {
+  Eye(const Camera& c, double ball_radius)
+      : camera(c), renderer(c), tracker(c, [&] {
+          BlobTrackerOptions o;
+          o.ball_radius = ball_radius;
+          return o;
+        }()), image(renderer.image_size()) {}
+  Camera camera;
+  Renderer renderer;
+  BlobTracker tracker;
+  std::vector<std::uint8_t> image;
+  BallMeasurement m;
+};
+
+// The estimator knows the world the scenario describes (not the trial's
+// perturbed draw: the controller never sees that).
+BallEstimatorOptions estimator_options(const Scenario& sc) {
+  BallEstimatorOptions o;
+  o.gravity = -sc.world.gravity.z();
+  o.radius = sc.world.ball.radius;
+  const TableParams& t = sc.world.table;
+  o.table.top_z = t.top_z;
+  o.table.x_min = t.x_min;
+  o.table.x_max = t.x_max;
+  o.table.y_half = t.y_half;
+  o.table.restitution = sc.world.ball.restitution * t.restitution;
+  o.table.friction = sc.world.ball.friction * t.friction;
+  o.table.rolling_friction = sc.world.ball.rolling_friction;
+  o.table.spinning_friction = sc.world.ball.spinning_friction;
+  o.impact_step = sc.world.dt;  // the world resolves an impact at the end of its step
+  return o;
 }
 
 }  // namespace
@@ -96,12 +132,16 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   if (wo.release.position.z() < wo.table.top_z + wo.ball.radius)
     wo.release.position.z() = wo.table.top_z + wo.ball.radius;
   World world(hand, wo);
-  const Camera camera = Camera::high_speed_default(sc.camera.width, sc.camera.height);
-  Renderer renderer(camera);
-  BlobTrackerOptions bo;
-  bo.ball_radius = sc.world.ball.radius;
-  BlobTracker tracker(camera, bo);
-  PhaseController controller(plan, hand, sc.control);
+  const bool predictive = sc.mode == "predictive";
+  // The seed's camera; the predictive mode adds the second of a stereo pair.
+  std::vector<Eye> eyes;
+  eyes.emplace_back(Camera::high_speed_default(sc.camera.width, sc.camera.height), sc.world.ball.radius);
+  if (predictive)
+    eyes.emplace_back(Camera::look_at(sc.camera.stereo_eye, sc.camera.stereo_target, Eigen::Vector3d::UnitZ(),
+                                      sc.camera.width, sc.camera.height, sc.camera.stereo_fov_deg * M_PI / 180.0),
+                      sc.world.ball.radius);
+  BallEstimator estimator(estimator_options(sc));
+  PhaseController controller(plan, hand, sc.control, predictive);
   std::mt19937_64 rng(seed);                                       // sensor noise
   std::mt19937_64 drop_rng(seed ^ 0x64726f7066726d73ull);          // dropped frames
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -109,7 +149,6 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   ro.noise_std = draw.camera_noise_std;
   ro.rng = &rng;
   ro.exposure = sc.camera.exposure;
-  std::vector<std::uint8_t> image(renderer.image_size());
   HandPoseCache pose_cache;
   std::vector<Box> occluders;
   for (const auto& o : sc.camera.occluders) {
@@ -148,21 +187,41 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
     const Eigen::Vector3d ball = world.ball_position();
     const Scene scene = make_scene(hand, pose_cache.update(world.q()), ball, world.ball_velocity(), wo, {}, occluders,
                                    pose_cache.moving());
-    renderer.render(scene, image.data(), image.size(), ro);
+    for (Eye& e : eyes) e.renderer.render(scene, e.image.data(), e.image.size(), ro);
     if (opt.time_stages) r.times.render.push_back(us_since(t0));
 
     t0 = Clock::now();
-    const bool dropped = sc.perturbations.dropped_frames > 0 && U(drop_rng) < sc.perturbations.dropped_frames;
-    BallMeasurement m;  // a dropped frame never reaches the tracker
-    if (dropped) ++r.dropped_frames;
-    else m = tracker.update(image.data(), camera.width(), camera.height());
+    for (Eye& e : eyes) {
+      const bool dropped = sc.perturbations.dropped_frames > 0 && U(drop_rng) < sc.perturbations.dropped_frames;
+      e.m = BallMeasurement{};  // a dropped frame never reaches the tracker
+      if (dropped) ++r.dropped_frames;
+      else e.m = e.tracker.update(e.image.data(), e.camera.width(), e.camera.height());
+    }
     if (opt.time_stages) r.times.track.push_back(us_since(t0));
 
     t0 = Clock::now();
     BallObservation obs;
     obs.t = t;
-    obs.found = m.found && m.world.has_value();
-    if (obs.found) obs.position = *m.world;
+    const BallMeasurement& m = eyes[0].m;
+    if (!predictive) {
+      obs.found = m.found && m.world.has_value();  // the seed's estimate on the plane y = 0
+      if (obs.found) obs.position = *m.world;
+    } else if (eyes[0].m.found && eyes[1].m.found) {
+      try {
+        obs.position = triangulate(eyes[0].camera, Eigen::Vector2d(eyes[0].m.u, eyes[0].m.v), eyes[1].camera,
+                                   Eigen::Vector2d(eyes[1].m.u, eyes[1].m.v));
+        obs.found = true;
+        estimator.add(t, obs.position);
+      } catch (const std::invalid_argument&) {
+        obs.found = false;  // rays too close to parallel or behind a camera: no 3D point this tick
+      }
+    }
+    if (predictive && estimator.ready()) {
+      const Crossing c = estimator.predict_crossing(sc.planner.x_c);
+      obs.prediction_valid = c.valid;
+      obs.t_cross = c.t;
+      obs.yz_cross = c.yz;
+    }
     pending.push_back(controller.update(obs));
     world.set_joint_targets(pending.front());  // the command of `latency_ticks` frames ago
     pending.pop_front();

@@ -42,6 +42,7 @@ class Candidate:
     q_goal: np.ndarray  # (n_joints,)
     clearance: float
     evaluations: int
+    y_c: float = 0.0
 
 
 @dataclass
@@ -116,7 +117,7 @@ class Plan:
                 sigma_primary=num(c["sigma_primary"]), sigma=num(c["sigma"]),
                 offsets_deg=arr(c["offsets_deg"]).reshape(-1, 2), contact_points=arr(c["contact_points"]).reshape(-1, 3),
                 contact_normals=arr(c["contact_normals"]).reshape(-1, 3), q_goal=arr(c["q_goal"]),
-                clearance=num(c["clearance"]), evaluations=int(c["evaluations"])))
+                clearance=num(c["clearance"]), evaluations=int(c["evaluations"]), y_c=float(c.get("y_c", 0.0))))
         return cls(candidates=cands, q_standby=arr(d["q_standby"]), transition_times=arr(d["transition_times"]),
                    dt_max=num(d["dt_max"]), lines=tuple(num(x) for x in d["lines"]), options=d.get("options", {}),
                    joint_names=list(d.get("joint_names", [])), finger_names=list(d.get("finger_names", [])))
@@ -167,7 +168,7 @@ def _candidate(c) -> Candidate:
         primary_feasible=bool(c.primary_feasible), reason=c.reason, sigma_primary=float(c.sigma_primary),
         sigma=float(c.sigma), offsets_deg=np.array(c.offsets_deg), contact_points=np.array(c.contact_points).T.copy(),
         contact_normals=np.array(c.contact_normals).T.copy(), q_goal=np.array(c.q_goal), clearance=float(c.clearance),
-        evaluations=int(c.evaluations))
+        evaluations=int(c.evaluations), y_c=float(c.y_c))
 
 
 def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: float = 0.031,

@@ -18,6 +18,9 @@ struct PlannerOptions {
   double x_c = 0.07;           // line 3
   double y_c = 0.0;            // the vertical plane of the flight
   std::vector<double> z_c;     // catching heights; empty: -0.020 ... 0.020 every 2 mm
+  // Further lateral positions of the catching points (beyond y_c), for the 3D
+  // grasp choice of the predictive mode: the candidates are every (y, z_c).
+  std::vector<double> y_extra;
   // Primary grasp: the equator perpendicular to the flight direction (x), so the
   // ball flies into the open hand toward the palm; angle of each finger's contact
   // around that ring in the y-z plane, measured from +y toward +z, in finger order.
@@ -32,6 +35,7 @@ struct PlannerOptions {
 };
 
 struct CatchCandidate {
+  double y_c = 0.0;
   double z_c = 0.0;
   Eigen::Vector3d ball_center = Eigen::Vector3d::Zero();
   bool feasible = false;          // a grasp within the bounds exists (IK, limits, no penetration)

@@ -12,6 +12,13 @@
 // theta_goal, and at the arrival they move `squeeze_deg` beyond it on joints
 // 2 and 3, so the servos press the planned contacts with up to their torque
 // limit. After line 2 no measurement is needed: the fingers hide the ball.
+//
+// Predictive mode (beyond the seed): the observation carries the estimator's
+// predicted crossing of line 3 (stereo 3D measurements, a ballistic fit).
+// From line 1 on, every tick with a valid prediction re-picks the candidate
+// nearest the predicted (y, z) among all lateral rows of the plan, and the
+// predicted time replaces the line-2 arrival estimate, until the closing
+// begins.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,19 +38,25 @@ struct BallObservation {
   bool found = false;
   double t = 0.0;                                      // time of the frame (s)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world estimate (m)
+  // Predictive mode: the predicted crossing of line 3 (valid or not).
+  bool prediction_valid = false;
+  double t_cross = NAN;
+  Eigen::Vector2d yz_cross = Eigen::Vector2d::Constant(NAN);
 };
 
 struct ControllerEvents {
   double t_line1 = NAN, t_line2 = NAN, t_close = NAN, t_squeeze = NAN;
   double z1 = NAN, z2 = NAN;
   double vx_line2 = NAN;          // measured horizontal velocity at line 2 (m/s)
+  double y_pred = NAN, z_pred = NAN;  // predictive: the last prediction used (m)
   double t_arrival = NAN;         // predicted arrival at line 3 (s)
   int candidate_line1 = -1, candidate = -1;
 };
 
 class PhaseController {
  public:
-  PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings);
+  PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
+                  bool predictive = false);
 
   // One tick: the newest measurement in, the joint targets out.
   const Eigen::VectorXd& update(const BallObservation& m);
@@ -56,13 +69,15 @@ class PhaseController {
   const Eigen::VectorXd& preshape() const { return preshape_; }
 
  private:
-  int nearest_candidate(double z) const;
+  int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
+  void aim(const BallObservation& m);               // predictive: re-pick and re-time
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
   double velocity_x() const;
 
   const CatchPlan& plan_;
   const HandModel& hand_;
   ControlSettings s_;
+  bool predictive_ = false;
   Phase phase_ = Phase::Standby;
   ControllerEvents events_;
   Eigen::VectorXd targets_, preshape_;

@@ -87,8 +87,26 @@ struct RenderOptions {
   std::int32_t* ids = nullptr;
 };
 
+// A pixel rectangle [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  int w() const { return x1 - x0; }
+  int h() const { return y1 - y0; }
+};
+
 // Renders with a cache of the static part. One Renderer per camera and trial
 // (it is not thread-safe; distinct Renderers are independent).
+//
+// The cache holds two layers: a base layer, and a top layer = the base plus
+// primitives added on top of it. When the static primitives of a scene are
+// those of the base plus some more (a hand that stopped moving and went from
+// dynamic to static), only the added ones are cast, over their rectangles,
+// into the top layer; when they go dynamic again the base layer serves as it
+// is. Any other change re-renders the base layer over the whole frame.
+// Per frame the cached image is copied into the output and the dynamic
+// primitives are cast, row span by row span of their silhouettes, straight
+// into it against the cached depth.
 class Renderer {
  public:
   explicit Renderer(Camera camera);
@@ -98,32 +116,50 @@ class Renderer {
 
   // Renders `scene` into out (image_size() bytes). The static layer is
   // re-rendered only when a static primitive, the background, the light or
-  // the ambient term differ from the cached ones. Throws
-  // std::invalid_argument naming the field for bad scenes (non-finite
-  // values, radius or size <= 0, colours outside [0, 255]), a wrong out_size,
-  // a null buffer, noise without rng, or bad exposure/subframes.
+  // the ambient term differ from the cached ones (primitives only added to
+  // the cached ones are cast on top of it). Throws std::invalid_argument
+  // naming the field for bad scenes (non-finite values, radius or size <= 0,
+  // colours outside [0, 255]), a wrong out_size, a null buffer, noise without
+  // rng, or bad exposure/subframes.
   void render(const Scene& scene, std::uint8_t* out, std::size_t out_size, const RenderOptions& options = {});
 
-  // How many times the static layer was rendered (for tests and benchmarks).
+  // How many times the static layer was rendered over the whole frame (for
+  // tests and benchmarks).
   int static_renders() const { return static_renders_; }
+  // How many times primitives were cast on top of the base layer.
+  int layer_updates() const { return layer_updates_; }
 
  private:
-  void render_static(const Scene& scene);
-  bool static_matches(const Scene& scene) const;
+  using Rect = PixelRect;
+  struct Layer {
+    bool valid = false;
+    Scene key;                   // its static primitives (background, light, ambient, primitives)
+    std::vector<float> depth;    // camera z of the nearest surface (+inf: none)
+    std::vector<std::uint8_t> image;
+    std::vector<std::int32_t> ids;
+  };
+  void render_base(const Scene& scene);
+  void render_top(const Scene& scene);
+  void sync_work_depth(const Layer& active);
 
   Camera camera_;
   std::vector<double> xs_, ys_;  // normalised image coordinates of pixel centres
-  // The cached static layer.
-  bool cached_ = false;
-  Scene static_scene_;             // its primitives (only the static ones)
-  std::vector<float> depth_;       // camera z of the nearest static surface (+inf: none)
-  std::vector<float> color_;       // shaded float colour, channels per pixel
-  std::vector<std::uint8_t> image_;
-  std::vector<std::int32_t> ids_;
-  int static_renders_ = 0;
-  // Per-frame scratch for the dynamic rectangle.
-  std::vector<float> rect_depth_, rect_color_, rect_sum_;
-  std::vector<std::int32_t> rect_ids_;
+  Layer base_, top_;
+  bool top_active_ = false;  // the frame's static layer is top_ (else base_)
+  bool top_from_base_ = false;  // top_ equals base_ outside top_delta_
+  Rect top_delta_;
+  // Depth the dynamic primitives are cast against: equal to the active
+  // layer's depth except inside work_dirty_ (or anywhere, work_full_dirty_).
+  std::vector<float> work_depth_;
+  std::vector<Rect> work_dirty_;
+  bool work_full_dirty_ = true;
+  int static_renders_ = 0, layer_updates_ = 0;
+  // The static primitives a scene adds to the base layer (render_top).
+  std::vector<const Sphere*> extra_spheres_;
+  std::vector<const Capsule*> extra_capsules_;
+  std::vector<const Box*> extra_boxes_;
+  // Per-frame scratch for exposure blur.
+  std::vector<std::uint16_t> blur_sum_;
 };
 
 // One-shot rendering without a persistent cache (everything rasterised).

@@ -25,6 +25,11 @@ struct CameraSettings {
   double rate_hz = 1000.0;   // one frame per control tick at 1 kHz
   double noise_std = 2.0;    // gray levels
   double exposure = 0.0;     // s of motion blur (0: none)
+  // The second camera of the stereo pair (predictive mode): above and in
+  // front of the flight, looking down at it; same resolution and rate.
+  Eigen::Vector3d stereo_eye{0.30, -0.70, 0.55};
+  Eigen::Vector3d stereo_target{0.275, 0.0, -0.07};
+  double stereo_fov_deg = 40.0;
 };
 
 struct ControlSettings {
