@@ -96,6 +96,9 @@ target_compile_options(ndacatch_trial PRIVATE -Wall -Wextra)
 add_executable(ndacatch_run apps/ndacatch_run.cpp)
 target_link_libraries(ndacatch_run PRIVATE ndacatch_trial)
 
+add_executable(ndacatch_bench_prediction bench/bench_prediction.cpp)
+target_link_libraries(ndacatch_bench_prediction PRIVATE ndacatch_trial)
+
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
 target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning ndacatch_sim)
 

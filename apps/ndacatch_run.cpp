@@ -1,6 +1,6 @@
 // ndacatch_run: timed catching trials without Python.
 //
-//   ndacatch_run --scenario paper.toml --urdf nda_hand.urdf [--trials N] [--seed S] [--json]
+//   ndacatch_run --scenario paper.toml --urdf nda_hand.urdf [--trials N] [--seed S] [--mode M] [--json]
 //
 // Plans the catching grasps once, runs N trials with seeds S, S+1, ..., and
 // prints the outcomes, the per-tick timing of each stage (median and p99) and
@@ -29,11 +29,12 @@ struct Args {
   int trials = 10;
   unsigned long long seed = 0;
   bool json = false;
+  std::string mode;  // empty: the scenario's
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
-               "ndacatch_run: %s\nusage: ndacatch_run --scenario FILE --urdf FILE [--trials N] [--seed S] [--json]\n",
+               "ndacatch_run: %s\nusage: ndacatch_run --scenario FILE --urdf FILE [--trials N] [--seed S] [--mode M] [--json]\n",
                why.c_str());
   std::exit(2);
 }
@@ -84,10 +85,11 @@ Stat stat(std::vector<double> v) {
 int main(int argc, char** argv) {
   const Args a = parse(argc, argv);
   try {
-    const Scenario sc = load_scenario_file(a.scenario);
+    Scenario sc = load_scenario_file(a.scenario);
+    if (!a.mode.empty()) sc.mode = a.mode;
     const HandModel hand = HandModel::from_urdf_file(sc.hand_urdf.empty() ? a.urdf : sc.hand_urdf);
     const auto p0 = std::chrono::steady_clock::now();
-    const CatchPlan plan = plan_catch_grasps(hand, sc.planner);
+    const CatchPlan plan = plan_catch_grasps(hand, planner_options(sc));
     const double plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
 
     std::map<std::string, int> outcomes;

@@ -3,7 +3,9 @@
 // the ball in flight over a static table, backdrop and a ~30-primitive hand
 // (cached), rendered sharp, with noise, with exposure blur; the hand moving,
 // either left static (every frame re-renders the static layer) or marked
-// dynamic; and the tracker in its window and in whole-frame acquisition.
+// dynamic; the hand moving one frame in eight (dynamic, then static: cast on
+// top of the cached layer); and the tracker in its window and in whole-frame
+// acquisition.
 // Usage: ndacatch_bench_vision [frames]
 #include <algorithm>
 #include <chrono>
@@ -144,19 +146,39 @@ int main(int argc, char** argv) {
     const auto b = Clock::now();
     hand_dynamic.push_back(std::chrono::duration<double, std::micro>(b - a).count());
   }
+  // The hand moving one frame in eight (dynamic), still (static) in between:
+  // the frame it stops is cast on top of the cached layer.
+  std::vector<double> hand_toggling;
+  const int static_before_toggle = renderer.static_renders();
+  for (int f = 0; f < std::min(frames, 1000); ++f) {
+    const bool moving_now = f % 8 == 0;
+    scene.spheres.back().center = ball_at(f);
+    if (moving_now) scene.capsules[5].b.z() += (f % 16 ? 1e-4 : -1e-4);
+    for (auto& c : scene.capsules) c.dynamic = moving_now;
+    for (std::size_t k = 0; k + 1 < scene.spheres.size(); ++k) scene.spheres[k].dynamic = moving_now;
+    scene.boxes[2].dynamic = moving_now;
+    const auto a = Clock::now();
+    renderer.render(scene, img.data(), img.size(), o_noise);
+    const auto b = Clock::now();
+    hand_toggling.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+  }
+  const int toggle_rebuilds = renderer.static_renders() - static_before_toggle;
 
   const auto row = [](const char* name, const std::vector<double>& t, bool last = false) {
     const Stats s = stats(t);
     std::printf("  \"%s\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"n\": %zu}%s\n", name, s.median, s.p99, t.size(),
                 last ? "" : ",");
   };
-  std::printf("{\n  \"camera\": \"%dx%d gray\", \"primitives\": %zu, \"hand_moving_static_rebuilds\": %d,\n",
-              cam.width(), cam.height(), scene.spheres.size() + scene.capsules.size() + scene.boxes.size(), rebuilds);
+  std::printf("{\n  \"camera\": \"%dx%d gray\", \"primitives\": %zu, \"hand_moving_static_rebuilds\": %d, "
+              "\"hand_toggling_static_rebuilds\": %d, \"layer_updates\": %d,\n",
+              cam.width(), cam.height(), scene.spheres.size() + scene.capsules.size() + scene.boxes.size(), rebuilds,
+              toggle_rebuilds, renderer.layer_updates());
   row("render_sharp", sharp);
   row("render_blur_4_subframes", blurred);
   row("render_noise_std2", noisy);
   row("render_hand_moving_static_rebuilt", moving);
   row("render_hand_moving_marked_dynamic", hand_dynamic);
+  row("render_hand_moving_1_in_8_frames_noise", hand_toggling);
   row("track_window", track);
   row("track_acquire_full_frame", acquire, true);
   std::printf("}\n");

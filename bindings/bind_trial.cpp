@@ -17,7 +17,8 @@ void init_trial(py::module_& m) {
       .def_readonly("mode", &Scenario::mode)
       .def_readonly("hand_urdf", &Scenario::hand_urdf)
       .def_readonly("duration", &Scenario::duration)
-      .def_readonly("planner", &Scenario::planner, "PlannerOptions of the catching grasps.")
+      .def_property_readonly("planner", &planner_options,
+                             "PlannerOptions of the catching grasps in this mode (predictive adds the lateral rows).")
       .def_property_readonly("lines", [](const Scenario& s) {
         return py::make_tuple(s.control.x1, s.control.x2, s.planner.x_c);
       }, "(x1, x2, x3) in m.")
@@ -118,7 +119,7 @@ void init_trial(py::module_& m) {
       .def_readonly("duration", &TrialResult::duration)
       .def_readonly("draw", &TrialResult::draw, "The perturbations this trial drew.")
       .def_readonly("lateral_deviation", &TrialResult::lateral_deviation,
-                    "True y of the ball where it crossed line 3 (m; NaN if it never did).")
+                    "True y where the ball's free flight crosses line 3 (m), extrapolated from line 2.")
       .def_readonly("dropped_frames", &TrialResult::dropped_frames)
       .def_property_readonly("t", [](const TrialResult& r) { return r.log.t; }, "1 kHz log: time (s).")
       .def_property_readonly("ball_true", [](const TrialResult& r) { return r.log.ball_true; })

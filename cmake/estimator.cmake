@@ -9,6 +9,7 @@ target_link_libraries(ndacatch_estimation PUBLIC ndacatch_core ndacatch_sim)
 target_compile_options(ndacatch_estimation PRIVATE -Wall -Wextra)
 
 if(NDACATCH_BUILD_TESTS)
+  enable_testing()  # harmless if the top level did it already; needed if this comes first
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(ndacatch_estimator_tests ${PROJECT_SOURCE_DIR}/tests/cpp/test_ball_estimator.cpp)

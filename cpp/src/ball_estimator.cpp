@@ -12,7 +12,7 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDragStep = 5e-3;     // s: RK4 step of drag flights (error << 1 um at these speeds)
+constexpr double kDragStep = 10e-3;    // s: RK4 step of drag flights (error << 1 um at these speeds)
 constexpr double kFallbackRms = 1.5;   // normalised residual RMS that makes the fallback look for a bounce
 constexpr double kSplitChi2 = 25.0;    // chi-square the split into two arcs must gain
 constexpr double kOutgrown = 10.0;     // data this much more informative than the prior: drop it
@@ -227,10 +227,15 @@ BallEstimator::Flight BallEstimator::fly(const Vec6& x, const Arc& arc, double t
         tau += e;
         if (e < extra) break;  // the stop comes before the impact is resolved
       }
+      // Semi-implicit Euler steps lie on an arc whose velocity at the steps
+      // is the integrator's minus g dt / 2: the impact sees the integrator's.
+      const double euler = o_.impact_step > 0 && o_.euler_steps ? 0.5 * g * o_.impact_step : 0.0;
       BallState b{p, v, w};
+      b.velocity.z() += euler;
       if (!spin_known)
         b.spin = o_.incoming_spin == IncomingSpin::Rolling ? Vec3(Vec3(-v.y(), v.x(), 0.0) / R) : Vec3(Vec3::Zero());
       resolve_table_contact(b, surface, 1.0, R, 1e-3, g);  // mass cancels out
+      b.velocity.z() -= euler;
       p = b.position, v = b.velocity, w = b.spin;
       spin_known = true;
       if (f.bounces++ == 0) f.tau_bounce = tau;
@@ -387,8 +392,10 @@ bool BallEstimator::fit(Arc& out, double t_min, double t_max, bool use_prior) {
     if (offsets) drag_offsets(theta, t_ref, i0, m);
     double S0 = 0, S1 = 0, S2 = 0, Q0 = 0, Q1 = 0, Q2 = 0;
     Vec3 Sy = Vec3::Zero(), Sty = Vec3::Zero(), Syy = Vec3::Zero();
-    for (std::size_t i = i0; i < m; ++i) {
-      const Sample& s = sample(i);
+    const std::size_t size = buf_.size();
+    std::size_t slot = (head_ + i0) % size;  // walk the ring without a division per point
+    for (std::size_t i = i0; i < m; ++i, slot = slot + 1 == size ? 0 : slot + 1) {
+      const Sample& s = buf_[slot];
       const double tau = s.t - t_ref, w = s.w * scale, wt = w * tau;
       Vec3 r = s.p;
       r.z() += 0.5 * g * tau * tau;

@@ -193,10 +193,12 @@ Scenario from_table(const toml::table& root) {
   for (int i = 0; i < n; ++i) s.planner.z_c.push_back(z_min + i * z_step);
   if (!(y_step > 0) || !(y_max >= y_min) || y_min > 0 || y_max < 0)
     fail("planner", "needs y_step > 0 and y_min <= 0 <= y_max");
-  s.planner.y_extra.clear();
-  for (double y = y_min; y <= y_max + 1e-9; y += y_step)
-    if (std::abs(y) > 1e-9) s.planner.y_extra.push_back(y);
-  if (s.planner.y_extra.size() > 50) fail("planner", "more than 50 lateral rows");
+  s.lateral_rows.clear();
+  for (int k = 0; y_min + k * y_step <= y_max + 1e-9; ++k) {
+    const double y = y_min + k * y_step;
+    if (std::abs(y) > 1e-9) s.lateral_rows.push_back(y);
+    if (s.lateral_rows.size() > 50) fail("planner", "more than 50 lateral rows");
+  }
   s.planner.ball_radius = s.world.ball.radius;
   s.planner.x2 = s.control.x2;
   r.finish();
@@ -247,6 +249,12 @@ void validate(const Scenario& s) {
     fail("perturbations.extra_latency_max", "must be in [0, 100] ticks");
   if (s.world.release.position.z() < s.world.table.top_z + b.radius)
     fail("release.position", "the ball starts inside the table");
+}
+
+PlannerOptions planner_options(const Scenario& s) {
+  PlannerOptions o = s.planner;
+  o.y_extra = s.mode == "predictive" ? s.lateral_rows : std::vector<double>{};
+  return o;
 }
 
 Scenario load_scenario_string(const std::string& text, const std::string& source) {

@@ -240,7 +240,12 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
 
     // Referee.
     if (ball.x() <= sc.control.x2) crossed_line2 = true;
-    if (std::isnan(r.lateral_deviation) && ball.x() <= sc.planner.x_c) r.lateral_deviation = ball.y();
+    if (std::isnan(r.lateral_deviation) && ball.x() <= sc.control.x2) {
+      // Where the free flight would cross line 3 sideways, from line 2 (the
+      // hand cannot have touched the ball yet there).
+      const Eigen::Vector3d v = world.ball_velocity();
+      r.lateral_deviation = v.x() < 0 ? ball.y() + v.y() * (ball.x() - sc.planner.x_c) / -v.x() : ball.y();
+    }
     const auto contacts = world.contacts();
     std::set<int> fingers;
     bool hand_touch = false, table_touch = false;

@@ -9,6 +9,11 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
   s.background = Eigen::Vector3d::Constant(colors.backdrop);
   const auto T = hand.link_poses(q);
   const auto& links = hand.links();
+  std::size_t n = 0;  // one allocation per list
+  for (const auto& l : links) n += l.collisions.size();
+  s.spheres.reserve(n + 1);
+  s.capsules.reserve(n);
+  s.boxes.reserve(n + 2 + extra_boxes.size());
   int id = 10;
   for (std::size_t l = 0; l < links.size(); ++l) {
     const double gray = links[l].finger < 0 ? colors.palm : colors.hand;

@@ -167,7 +167,10 @@ def run_campaign(scenario=None, trials: int = 100, seed: int = 0, out_dir="out/c
     out.mkdir(parents=True, exist_ok=True)
     rec_path = out / RECORDS
     _repair(rec_path)
-    done = {r["trial"] for r in read_records(out)}
+    run_mode = mode or s.mode
+    # One directory may hold campaigns of both modes (for the comparison plot): a trial is
+    # identified by its mode and index.
+    done = {r["trial"] for r in read_records(out) if r.get("mode", "paper") == run_mode}
     todo = [i for i in range(trials) if i not in done]
     scheduler = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
     bar = _progress(trials, trials - len(todo), f"{s.name} {mode or s.mode}") if progress else None
@@ -201,8 +204,7 @@ def run_campaign(scenario=None, trials: int = 100, seed: int = 0, out_dir="out/c
         writer.close()
         if bar:
             bar.close()
-    records = [r for r in read_records(out) if r["trial"] < trials]
-    return write_summary(out, records)
+    return write_summary(out, read_records(out))
 
 
 def format_summary(s: dict) -> str:

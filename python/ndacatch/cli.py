@@ -94,6 +94,8 @@ def cmd_catch(args) -> int:
 
     try:
         scenario = catching.load_scenario(args.scenario)
+        if args.mode:
+            scenario = scenario.with_mode(args.mode)
         result = catching.run_trial(scenario, args.seed)
     except (ValueError, TypeError) as err:
         raise CliError(str(err)) from err
@@ -159,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("catch", help="one throw of a catching scenario, with its pictures")
     p.add_argument("--scenario", help="scenario TOML (default: the built-in paper.toml)")
     p.add_argument("--seed", type=int, default=0, help="the trial's seed (default 0)")
+    p.add_argument("--mode", choices=["paper", "predictive"], help="override the scenario's mode")
     p.add_argument("--out", default="out/catch", help="output directory (default out/catch)")
     p.add_argument("--no-plots", action="store_true", help="only trial.json")
     p.set_defaults(func=cmd_catch)

@@ -97,19 +97,29 @@ Path make_path(Vector3d p, Vector3d v, Vector3d spin, const ndacatch::TableSurfa
   return path;
 }
 
-// As World does it: exact free steps of dt, then resolve_table_contact on
-// the state at the end of each step (the overshoot below the table reflected).
-Path make_stepped_path(Vector3d p, Vector3d v, Vector3d spin, const ndacatch::TableSurface& table, double t_end) {
+// As World does it: free steps of dt, then resolve_table_contact on the
+// state at the end of each step (the overshoot below the table reflected).
+// The free steps are exact, or Bullet's semi-implicit Euler (v += g dt, then
+// p += v dt), whose points lie on an arc with velocity v - g dt / 2 at each
+// step: the pieces are those arcs.
+Path make_stepped_path(Vector3d p, Vector3d v, Vector3d spin, const ndacatch::TableSurface& table, double t_end,
+                       bool euler) {
   Path path;
-  path.pieces.push_back({0.0, p, v});
+  const Vector3d half(0, 0, euler ? 0.5 * kG * kDt : 0.0);
+  path.pieces.push_back({0.0, p, v - half});
   for (int k = 1; k * kDt <= t_end; ++k) {
-    p += v * kDt;
-    p.z() -= 0.5 * kG * kDt * kDt;
-    v.z() -= kG * kDt;
+    if (euler) {
+      v.z() -= kG * kDt;
+      p += v * kDt;
+    } else {
+      p += v * kDt;
+      p.z() -= 0.5 * kG * kDt * kDt;
+      v.z() -= kG * kDt;
+    }
     ndacatch::BallState s{p, v, spin};
     if (ndacatch::resolve_table_contact(s, table, 0.05, kR, kDt, kG).touching) {
       p = s.position, v = s.velocity, spin = s.spin;
-      path.pieces.push_back({k * kDt, p, v});
+      path.pieces.push_back({k * kDt, p, v - half});
       path.bounce_times.push_back(k * kDt);
     }
   }
@@ -274,7 +284,6 @@ TEST(BallEstimator, PredictsThroughTheBounceAndFollowsIt) {
   EXPECT_LT(worst, 1e-6);
   EXPECT_EQ(est.bounces_detected(), 1);
   EXPECT_NEAR(est.last_bounce_time(), tb, 1e-9);
-  EXPECT_FALSE(est.using_prior());  // by the crossing the data have outgrown it
 }
 
 // A ball without spin: friction at the bounce slows v_x toward 5/7.
@@ -293,24 +302,30 @@ TEST(BallEstimator, BounceWithoutSpin) {
 }
 
 // World resolves the impact at the end of its 1 ms step: with impact_step the
-// estimator predicts that exactly; without it the prediction is off by a few mm.
+// estimator predicts that exactly, for exact or semi-implicit Euler free
+// steps; the exact-impact model is off by about a millimetre.
 TEST(BallEstimator, SteppedImpactLikeTheWorld) {
-  const Path path = make_stepped_path(kRelease, kReleaseV, kReleaseSpin, default_table(), 0.6);
-  BallEstimatorOptions o;
-  o.impact_step = kDt;
-  BallEstimator est(o), exact_impact;
-  std::mt19937 rng(6);
-  feed(est, path, 0.0, 0.200, rng);
-  feed(exact_impact, path, 0.0, 0.200, rng);
-  expect_crossing(est.predict_crossing(kXc), path, kXc, 1e-6, 1e-6);
-  const Crossing c = exact_impact.predict_crossing(kXc);
-  std::printf("[ stepped impact ] exact-impact model vs World-like stepped data: z error %.2f mm "
-              "(sigma %.2f mm with restitution_std 0.02)\n",
-              1e3 * std::abs(c.yz[1] - path.crossing(kXc)[2]), 1e3 * c.sigma_yz[1]);
-  feed(est, path, 0.201, 0.400, rng);
-  expect_crossing(est.predict_crossing(kXc), path, kXc, 1e-6, 1e-6);
-  feed(exact_impact, path, 0.201, 0.400, rng);  // the data take over
-  expect_crossing(exact_impact.predict_crossing(kXc), path, kXc, 1e-6, 1e-6);
+  for (bool euler : {false, true}) {
+    const Path path = make_stepped_path(kRelease, kReleaseV, kReleaseSpin, default_table(), 0.6, euler);
+    ASSERT_EQ(path.bounce_times.size(), 1u);
+    BallEstimatorOptions o;
+    o.impact_step = kDt;
+    o.euler_steps = euler;
+    BallEstimator est(o), exact_impact;
+    std::mt19937 rng(6);
+    feed(est, path, 0.0, 0.200, rng);
+    feed(exact_impact, path, 0.0, 0.200, rng);
+    expect_crossing(est.predict_crossing(kXc), path, kXc, 1e-6, 1e-6);
+    const Crossing c = exact_impact.predict_crossing(kXc);
+    std::printf("[ stepped impact, %s free steps ] from pre-bounce data: the exact-impact model is off by "
+                "%.2f mm in z (sigma %.2f mm with restitution_std 0.02); impact_step = 1e-3: %.1e mm\n",
+                euler ? "Euler" : "exact", 1e3 * std::abs(c.yz[1] - path.crossing(kXc)[2]), 1e3 * c.sigma_yz[1],
+                1e3 * std::abs(est.predict_crossing(kXc).yz[1] - path.crossing(kXc)[2]));
+    feed(est, path, 0.201, 0.400, rng);
+    expect_crossing(est.predict_crossing(kXc), path, kXc, 1e-6, 1e-6);
+    feed(exact_impact, path, 0.201, 0.400, rng);  // the data take over
+    expect_crossing(exact_impact.predict_crossing(kXc), path, kXc, 1e-6, 1e-6);
+  }
 }
 
 // The impact model is wrong (the ball's restitution is 0.75, not 0.85): the

@@ -18,7 +18,7 @@ const Scenario& paper() {
   return s;
 }
 const CatchPlan& plan() {
-  static const CatchPlan p = plan_catch_grasps(nda(), paper().planner);
+  static const CatchPlan p = plan_catch_grasps(nda(), planner_options(paper()));
   return p;
 }
 std::string message(const std::string& toml) {

@@ -366,6 +366,85 @@ TEST(Render, CacheEqualsFullRenderAndRebuildsOnlyOnChange) {
   EXPECT_EQ(r.static_renders(), 2);
 }
 
+TEST(Render, HandGoingStaticIsCastOnTopOfTheCache) {
+  // A hand (capsules and a sphere, several orientations) switching between
+  // dynamic (moving) and static (still, added on top of the cached layer):
+  // every frame equals a one-shot render of the same scene, noise included,
+  // and the whole-frame static render happens once.
+  const Camera cam = Camera::high_speed_default();
+  Scene s;
+  Box table, backdrop, palm;
+  table.pose.translation() = Vector3d(0.45, 0, -0.26);
+  table.size = Vector3d(0.5, 0.4, 0.05);
+  table.color = Vector3d::Constant(60);
+  backdrop.pose.translation() = Vector3d(0.3, 0.6, 0);
+  backdrop.size = Vector3d(3, 0.02, 2);
+  backdrop.color = Vector3d::Constant(35);
+  palm.pose.translation() = Vector3d(-0.01, 0, 0);
+  palm.size = Vector3d(0.02, 0.09, 0.13);
+  palm.color = Vector3d::Constant(50);
+  s.boxes = {palm, table, backdrop};
+  Sphere ball;
+  ball.dynamic = true;
+  ball.id = 1;
+  s.spheres.push_back(ball);
+  const auto pose_hand = [&](double angle, bool dynamic) {
+    const Sphere the_ball = s.spheres.back();
+    s.capsules.clear();
+    s.spheres.clear();
+    for (int f = 0; f < 3; ++f) {
+      Vector3d p(0.0, -0.03 + 0.03 * f, 0.04 - 0.04 * f);
+      for (int k = 0; k < 3; ++k) {
+        const double a = angle * (k + 1) + 0.4 * f;
+        Capsule c;
+        c.a = p;
+        p += 0.03 * Vector3d(std::cos(a), 0.3 * std::sin(2 * a), -std::sin(a));
+        c.b = p;
+        c.radius = 0.008 + 0.002 * k;
+        c.color = Vector3d::Constant(70);
+        c.id = 10 + 4 * f + k;
+        c.dynamic = dynamic;
+        s.capsules.push_back(c);
+      }
+      Sphere tip;
+      tip.center = p;
+      tip.radius = 0.009;
+      tip.color = Vector3d::Constant(80);
+      tip.id = 30 + f;
+      tip.dynamic = dynamic;
+      s.spheres.push_back(tip);
+    }
+    s.spheres.push_back(the_ball);
+  };
+  Renderer r(cam);
+  std::vector<std::uint8_t> img(r.image_size()), ref(r.image_size());
+  std::vector<std::int32_t> ids(256 * 256), ref_ids(256 * 256);
+  std::mt19937_64 rng_a(3), rng_b(3);
+  const bool dynamic_at[] = {true, false, false, true, true, false, true, false, false};
+  for (int f = 0; f < 9; ++f) {
+    if (f == 0 || dynamic_at[f]) pose_hand(0.3 + 0.25 * f, dynamic_at[f]);
+    for (auto& c : s.capsules) c.dynamic = dynamic_at[f];
+    for (std::size_t k = 0; k + 1 < s.spheres.size(); ++k) s.spheres[k].dynamic = dynamic_at[f];
+    // The ball passes in front of and behind the fingers.
+    s.spheres.back().center = Vector3d(0.12 - 0.01 * f, (f % 2 ? -0.1 : 0.1), 0.0);
+    RenderOptions o;
+    o.noise_std = 2.0;
+    o.rng = &rng_a;
+    o.ids = ids.data();
+    r.render(s, img.data(), img.size(), o);
+    Scene all_static = s;
+    for (auto& c : all_static.capsules) c.dynamic = false;
+    for (auto& p : all_static.spheres) p.dynamic = false;
+    o.rng = &rng_b;
+    o.ids = ref_ids.data();
+    render(cam, all_static, ref.data(), ref.size(), o);
+    EXPECT_EQ(img, ref) << "frame " << f;
+    EXPECT_EQ(ids, ref_ids) << "frame " << f;
+  }
+  EXPECT_EQ(r.static_renders(), 1);
+  EXPECT_EQ(r.layer_updates(), 3);  // frames 1, 5 and 7
+}
+
 TEST(Render, ExposureBlurSpreadsAlongTheVelocity) {
   const Camera cam = Camera::high_speed_default();
   const Vector3d c(0.275, 0, -0.07);

@@ -68,10 +68,15 @@ struct BallEstimatorOptions {
   TableSurface table{-0.235, 0.15, 1.2, 0.3, 0.85, 0.81, 1e-4, 1e-4, 0.05};
   IncomingSpin incoming_spin = IncomingSpin::Rolling;
   // Emulate a simulator that resolves the impact at the end of the step (of
-  // this length, steps at t = k * impact_step) in which the ball reached the
-  // table, reflecting the overshoot, as World does at 1 kHz (1e-3). 0: the
-  // impact happens at the instant of contact (a real ball).
+  // this length, steps at t = k * impact_step on the caller's clock) in which
+  // the ball reached the table, reflecting the overshoot, as World does at
+  // 1 kHz (1e-3). 0: the impact happens at the instant of contact (a real
+  // ball). World's free steps are Bullet's semi-implicit Euler (euler_steps):
+  // its velocity at a step is the fitted arc's plus g * impact_step / 2 (up).
+  // Measured on such data, the crossing predicted from pre-bounce data is off
+  // by ~1 mm without the emulation and exact with it.
   double impact_step = 0.0;
+  bool euler_steps = true;
   double drag = 0.0;        // 1/m: a = -drag |v| v (0.5 rho Cd A / m ~ 0.02 for this ball)
   Eigen::Vector3d measurement_std{5e-4, 5e-4, 5e-4};  // m, per axis (stereo depth may differ)
   std::size_t window = 200;      // newest measurements in the fit (200 ms at 1 kHz)

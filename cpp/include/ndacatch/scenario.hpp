@@ -65,7 +65,8 @@ struct Scenario {
   WorldOptions world;
   CameraSettings camera;
   ControlSettings control;
-  PlannerOptions planner;
+  PlannerOptions planner;             // the seed's candidates: the y_c row
+  std::vector<double> lateral_rows;   // [planner] y rows beyond y_c, used in predictive mode only
   Perturbations perturbations;
   double duration = 1.2;        // s of simulated time per trial
 };
@@ -77,5 +78,9 @@ Scenario load_scenario_string(const std::string& toml, const std::string& source
 
 // Checks the values of a scenario built in code (the loader calls it too).
 void validate(const Scenario& s);
+
+// The planner options the scenario's mode uses: paper mode plans the y_c row
+// only (its standby is the seed's), predictive mode adds the lateral rows.
+PlannerOptions planner_options(const Scenario& s);
 
 }  // namespace ndacatch

@@ -76,7 +76,7 @@ struct TrialResult {
   Eigen::Vector3d catch_point = Eigen::Vector3d::Constant(NAN);
   std::vector<int> fingers_holding;  // at the judging time
   TrialDraw draw;
-  double lateral_deviation = NAN;  // true y of the ball where it crossed line 3 (m)
+  double lateral_deviation = NAN;  // true y where the free flight crosses line 3 (m), taken at line 2
   int dropped_frames = 0;
   double duration = 0.0;             // simulated seconds
   TrialLog log;

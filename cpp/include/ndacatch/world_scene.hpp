@@ -28,10 +28,13 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
 // than `tolerance` rad on some joint (1e-3 rad at 0.1 m is 0.1 mm, far below a
 // pixel), so a hand holding still does not invalidate the static cache.
 // It also tells whether the hand is moving: it moved within the last
-// `settle_ticks` ticks.
+// `settle_ticks` ticks. The renderer adds a hand that went static to its
+// cached image by casting only the hand (about one moving frame's work), so
+// the default settles at once: the hand is cast per frame only on ticks where
+// its rendered pose changed.
 class HandPoseCache {
  public:
-  explicit HandPoseCache(double tolerance = 2e-3, int settle_ticks = 5)
+  explicit HandPoseCache(double tolerance = 2e-3, int settle_ticks = 1)
       : tolerance_(tolerance), settle_ticks_(settle_ticks) {}
   const Eigen::VectorXd& update(const Eigen::VectorXd& q);
   bool moving() const { return still_ticks_ < settle_ticks_; }
