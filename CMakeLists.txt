@@ -34,6 +34,7 @@ add_library(ndacatch_core STATIC
   cpp/src/subspace.cpp
   cpp/src/grasp_properties.cpp
   cpp/src/manipulability.cpp
+  cpp/src/table_bounce.cpp
 )
 target_include_directories(ndacatch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
 target_link_libraries(ndacatch_core PUBLIC Eigen3::Eigen)
@@ -66,7 +67,7 @@ target_compile_options(ndacatch_planning PRIVATE -Wall -Wextra)
 find_package(PkgConfig REQUIRED)
 # The prefix must not be BULLET: a later FindBullet would mix the float and double builds.
 pkg_check_modules(BT64 REQUIRED IMPORTED_TARGET bullet-float64)
-add_library(ndacatch_sim STATIC cpp/src/actuator.cpp cpp/src/table_bounce.cpp cpp/src/world.cpp)
+add_library(ndacatch_sim STATIC cpp/src/actuator.cpp cpp/src/world.cpp)
 target_link_libraries(ndacatch_sim PUBLIC ndacatch_kinematics PRIVATE PkgConfig::BT64)
 target_compile_options(ndacatch_sim PRIVATE -Wall -Wextra)
 

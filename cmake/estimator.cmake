@@ -2,10 +2,10 @@
 # measurements and the prediction of its crossing of the catch plane.
 # Included from the top-level CMakeLists.txt.
 #
-# It reuses the simulator's impact model (resolve_table_contact, in
-# ndacatch_sim) so that prediction and simulation share one bounce.
+# It reuses the simulator's impact model (resolve_table_contact, in the math
+# layer ndacatch_core) so that prediction and simulation share one bounce.
 add_library(ndacatch_estimation STATIC ${PROJECT_SOURCE_DIR}/cpp/src/ball_estimator.cpp)
-target_link_libraries(ndacatch_estimation PUBLIC ndacatch_core ndacatch_sim)
+target_link_libraries(ndacatch_estimation PUBLIC ndacatch_core)
 target_compile_options(ndacatch_estimation PRIVATE -Wall -Wextra)
 
 if(NDACATCH_BUILD_TESTS)

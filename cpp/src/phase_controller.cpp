@@ -77,6 +77,11 @@ double PhaseController::velocity_x() const {
   return den > 0 ? (n * stx - st * sx) / den : NAN;
 }
 
+bool PhaseController::predicted_past_line2(const BallObservation& m) const {
+  if (!m.prediction_valid || !std::isfinite(m.vx_cross) || m.vx_cross >= 0) return false;
+  return m.t >= m.t_cross - (s_.x2 - plan_.x3) / -m.vx_cross;
+}
+
 void PhaseController::aim(const BallObservation& m) {
   if (!m.prediction_valid || !std::isfinite(m.t_cross) || !m.yz_cross.allFinite()) return;
   events_.y_pred = m.yz_cross.x();
@@ -113,9 +118,9 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       break;
     case Phase::Preshape:
       if (predictive_) aim(m);
-      if (m.found && x <= s_.x2) {
+      if ((m.found && x <= s_.x2) || (predictive_ && predicted_past_line2(m))) {
         events_.t_line2 = m.t;
-        events_.z2 = z;
+        events_.z2 = m.found ? z : NAN;
         if (!predictive_) events_.candidate = nearest_candidate(plan_.options.y_c, z);
         events_.vx_line2 = vx;
         events_.t_arrival = approaching ? m.t + (x - plan_.x3) / -vx : m.t;
@@ -131,7 +136,7 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
         events_.t_close = m.t;
         targets_ = plan_.candidates[events_.candidate].q_goal;
       }
-      if (m.t >= events_.t_arrival) {
+      if (m.t >= events_.t_arrival + s_.squeeze_delay) {
         events_.t_squeeze = m.t;
         targets_ = opened(plan_.candidates[events_.candidate].q_goal, -s_.squeeze_deg * kDeg);
         phase_ = Phase::Holding;

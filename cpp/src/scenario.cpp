@@ -156,6 +156,7 @@ Scenario from_table(const toml::table& root) {
   ctl.number("preshape_open_deg", s.control.preshape_open_deg);
   ctl.number("close_lead", s.control.close_lead);
   ctl.number("squeeze_deg", s.control.squeeze_deg);
+  ctl.number("squeeze_delay", s.control.squeeze_delay);
   ctl.number("hold_time", s.control.hold_time);
   ctl.number("servo_bandwidth_hz", s.world.servo.bandwidth_hz);
   ctl.finish();
@@ -229,6 +230,7 @@ void validate(const Scenario& s) {
   if (c.close_lead < 0 || c.close_lead > 0.2) fail("control.close_lead", "must be in [0, 0.2] s");
   if (c.preshape_open_deg < 0 || c.preshape_open_deg > 60) fail("control.preshape_open_deg", "must be in [0, 60]");
   if (c.squeeze_deg < 0 || c.squeeze_deg > 60) fail("control.squeeze_deg", "must be in [0, 60]");
+  if (c.squeeze_delay < 0 || c.squeeze_delay > 0.1) fail("control.squeeze_delay", "must be in [0, 0.1] s");
   const auto& b = s.world.ball;
   if (!(b.radius > 0.005 && b.radius < 0.2)) fail("ball.radius", "must be in (0.005, 0.2) m");
   if (!(b.mass > 0 && b.mass < 10)) fail("ball.mass", "must be in (0, 10) kg");

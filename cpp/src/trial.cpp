@@ -56,10 +56,16 @@ double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eig
 
 // One camera of the trial: its renderer, tracker, image and latest measurement.
 struct Eye {
-  Eye(const Camera& c, double ball_radius)
+  // `off_plane`: the ball may fly well off y = 0 (predictive mode), where its
+  // image is up to ~20 % larger or smaller than the plane model expects.
+  Eye(const Camera& c, double ball_radius, bool off_plane)
       : camera(c), renderer(c), tracker(c, [&] {
           BlobTrackerOptions o;
           o.ball_radius = ball_radius;
+          if (off_plane) {
+            o.min_area_ratio = 0.7;
+            o.max_area_ratio = 1.45;
+          }
           return o;
         }()), image(renderer.image_size()) {}
   Camera camera;
@@ -85,6 +91,7 @@ BallEstimatorOptions estimator_options(const Scenario& sc) {
   o.table.rolling_friction = sc.world.ball.rolling_friction;
   o.table.spinning_friction = sc.world.ball.spinning_friction;
   o.impact_step = sc.world.dt;  // the world resolves an impact at the end of its step
+  o.restitution_std = std::max(o.restitution_std, sc.perturbations.restitution_std);
   return o;
 }
 
@@ -135,11 +142,11 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   const bool predictive = sc.mode == "predictive";
   // The seed's camera; the predictive mode adds the second of a stereo pair.
   std::vector<Eye> eyes;
-  eyes.emplace_back(Camera::high_speed_default(sc.camera.width, sc.camera.height), sc.world.ball.radius);
+  eyes.emplace_back(Camera::high_speed_default(sc.camera.width, sc.camera.height), sc.world.ball.radius, predictive);
   if (predictive)
     eyes.emplace_back(Camera::look_at(sc.camera.stereo_eye, sc.camera.stereo_target, Eigen::Vector3d::UnitZ(),
                                       sc.camera.width, sc.camera.height, sc.camera.stereo_fov_deg * M_PI / 180.0),
-                      sc.world.ball.radius);
+                      sc.world.ball.radius, true);
   BallEstimator estimator(estimator_options(sc));
   PhaseController controller(plan, hand, sc.control, predictive);
   std::mt19937_64 rng(seed);                                       // sensor noise
@@ -221,6 +228,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
       obs.prediction_valid = c.valid;
       obs.t_cross = c.t;
       obs.yz_cross = c.yz;
+      obs.vx_cross = c.velocity.x();
     }
     pending.push_back(controller.update(obs));
     world.set_joint_targets(pending.front());  // the command of `latency_ticks` frames ago
@@ -299,7 +307,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   }
   const ControllerEvents& e = controller.events();
   if (r.outcome != "caught") {
-    if (std::isnan(e.z2) && crossed_line2) {
+    if (std::isnan(e.t_line2) && crossed_line2) {
       r.outcome = "lost_track";
       r.detail = std::isnan(e.z1) ? "no measurement at line 1" : "no measurement at line 2";
     } else if (contact && late_on_arrival) {

@@ -45,7 +45,7 @@ def scenario_hand(scenario):
 
 def _planner_key(scenario) -> tuple:
     o = scenario.planner
-    return (scenario.hand_urdf, o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.primary_angles_deg),
+    return (scenario.hand_urdf, o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.y_extra), tuple(o.primary_angles_deg),
             o.offset_limit_deg, o.model, o.min_clearance, o.standby_open_deg, o.ball_speed_x, o.x2,
             o.max_evaluations)
 

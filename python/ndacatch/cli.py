@@ -206,6 +206,9 @@ def main(argv=None) -> int:
     except CliError as err:
         print(f"ndacatch {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # the reader (e.g. `| head`) left: not an error of ours
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

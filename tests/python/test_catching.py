@@ -110,10 +110,24 @@ def test_constructed_drop_and_bounce(tmp_path):
     # Without the squeeze the planned contacts alone do not hold the ball.
     loose = _variant(tmp_path, ("hold_time = 0.5", "hold_time = 0.5\nsqueeze_deg = 0"))
     assert nc.run_trial(loose, 0).outcome == "dropped"
-    # 10 mm out of the plane at the hand the ball hits the fingers off-centre and flies away.
-    side = _variant(tmp_path, ("velocity = [-2.0, 0.0, 0.0]", "velocity = [-2.0, 0.022, 0.0]"))
-    r = nc.run_trial(side, 0)
-    assert r.outcome == "bounced_off" and np.isfinite(r.t_contact)
+    # A bounce that sends the ball ~21 mm sideways (seed 6 of predictive.toml's spread) hits
+    # the seed-strategy hand off-centre: it flies away.
+    side = nc.load_scenario(nc.catching.SCENARIO_DIR / "predictive.toml").with_mode("paper")
+    r = nc.run_trial(side, 6)
+    assert r.outcome == "bounced_off" and np.isfinite(r.t_contact) and abs(r.lateral_deviation) > 0.015
     # Lines moved next to the hand: the ball arrives before the hand has formed its pre-shape.
     early = _variant(tmp_path, ("x1 = 0.33", "x1 = 0.09"), ("x2 = 0.15", "x2 = 0.08"))
     assert nc.run_trial(early, 0).outcome == "late"
+
+
+def test_predictive_mode_catches_what_leaves_the_plane():
+    # Seed 9 of predictive.toml: the bounce sends the ball ~25 mm sideways. The seed's strategy
+    # (one camera, candidates on y = 0) misses it; stereo + prediction + the 3D grasp choice
+    # catch it with the candidate row nearest the true crossing.
+    s = nc.load_scenario(nc.catching.SCENARIO_DIR / "predictive.toml")
+    paper = nc.run_trial(s.with_mode("paper"), 9)
+    assert abs(paper.lateral_deviation) > 0.02 and paper.outcome != "caught"
+    pred = nc.run_trial(s, 9)
+    assert pred.outcome == "caught", pred.detail
+    y_chosen = nc.catching.scenario_plan(s).candidates[pred.candidate].y_c
+    assert abs(y_chosen - pred.lateral_deviation) <= 0.0051  # rows every 10 mm

@@ -24,18 +24,20 @@
 // new arc, with `restitution_std` as the model's uncertainty. The prior keeps
 // predictions valid and sharp right after the bounce; it is dropped when the
 // post-bounce data alone disagree with it (chi-square gate) or know the
-// velocity far better than it does, so in the end the fit is the data's alone;
-// a wrong impact model (beyond its stated uncertainty) costs ~15 ms. A fallback catches
-// bounces the model did not predict (no fit yet, or a table where the options
-// have none): when the arc fits badly and the window's lowest point, near the
-// table height, is where the path turns up, and two arcs split there fit much
-// better than one, the window is split there.
+// velocity far better than it does, so in the end the fit is the data's
+// alone; a wrong impact model (beyond its stated uncertainty) costs ~15 ms.
+// A fallback catches bounces the model did not predict (no fit yet, or a
+// table where the options have none): when the arc fits badly, the window's
+// lowest point is near the table height with the path turning up there, and
+// two arcs split there fit much better than one, the window is split there.
 //
 // Uncertainty: the fit's covariance (from `measurement_std`; a sandwich form
 // when forgetting is on), propagated linearly through the flight and the
 // bounces by central differences of the drag-free flight map (with drag the
 // mean is integrated numerically and the drag-free Jacobian is used: the drag
-// of a ball at these speeds changes it by ~1 %).
+// of a ball at these speeds changes it by ~1 %). The sigmas scale with
+// measurement_std: set it to the real noise (too small a value also makes the
+// prior gate and the fallback fire on noise).
 //
 // Frames and units: world frame (z up, the ball flies toward -x), SI units,
 // times in s on the caller's clock. Measurements may be missing (just do not
@@ -90,7 +92,7 @@ struct BallEstimatorOptions {
   // which the prior is dropped (6 dof, 99.9 %). It is tested every tick until
   // the data outgrow the prior; a false rejection only costs precision.
   double prior_gate = 22.5;
-  double max_gap = 0.25;         // s: a longer gap between measurements starts over
+  double max_gap = 0.25;         // s: a longer gap between measurements starts over (as reset())
   double max_horizon = 2.0;      // s: predictions further ahead are not valid
 };
 

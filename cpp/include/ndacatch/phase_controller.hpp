@@ -18,7 +18,9 @@
 // From line 1 on, every tick with a valid prediction re-picks the candidate
 // nearest the predicted (y, z) among all lateral rows of the plan, and the
 // predicted time replaces the line-2 arrival estimate, until the closing
-// begins.
+// begins. The line-2 decision also happens without a measurement there, when
+// the prediction says the ball has crossed line 2 (the second camera may lose
+// it near the hand).
 #pragma once
 
 #include <Eigen/Core>
@@ -42,6 +44,7 @@ struct BallObservation {
   bool prediction_valid = false;
   double t_cross = NAN;
   Eigen::Vector2d yz_cross = Eigen::Vector2d::Constant(NAN);
+  double vx_cross = NAN;  // m/s at the crossing
 };
 
 struct ControllerEvents {
@@ -71,6 +74,7 @@ class PhaseController {
  private:
   int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
+  bool predicted_past_line2(const BallObservation& m) const;
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
   double velocity_x() const;
 

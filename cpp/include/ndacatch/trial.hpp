@@ -16,8 +16,8 @@
 //   0.1 rad outside the range between the pre-shape and theta_goal), and the
 //   ball was not caught;
 // - lost_track: the tracker lost the ball before the controller could take
-//   its line-2 decision (no z2) while the ball did cross line 2, and it was
-//   not caught;
+//   its line-2 decision while the ball did cross line 2, and it was not
+//   caught;
 // - missed: the ball never was between two fingers: it flew past, or only
 //   glanced off one finger or the palm and flew on.
 #pragma once
