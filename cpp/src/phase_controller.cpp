@@ -77,6 +77,12 @@ double PhaseController::velocity_x() const {
   return den > 0 ? (n * stx - st * sx) / den : NAN;
 }
 
+void PhaseController::retarget(int candidate) {
+  events_.candidate = candidate;
+  preshape_ = opened(plan_.candidates[candidate].q_goal, s_.preshape_open_deg * kDeg);
+  targets_ = preshape_;
+}
+
 bool PhaseController::predicted_past_line2(const BallObservation& m) const {
   if (!m.prediction_valid || !std::isfinite(m.vx_cross) || m.vx_cross >= 0) return false;
   return m.t >= m.t_cross - (s_.x2 - plan_.x3) / -m.vx_cross;
@@ -87,11 +93,7 @@ void PhaseController::aim(const BallObservation& m) {
   events_.y_pred = m.yz_cross.x();
   events_.z_pred = m.yz_cross.y();
   const int c = nearest_candidate(m.yz_cross.x(), m.yz_cross.y());
-  if (c != events_.candidate) {
-    events_.candidate = c;
-    preshape_ = opened(plan_.candidates[c].q_goal, s_.preshape_open_deg * kDeg);
-    targets_ = preshape_;
-  }
+  if (c != events_.candidate) retarget(c);
   if (phase_ == Phase::Catching) events_.t_arrival = m.t_cross;
 }
 
@@ -109,9 +111,8 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       if (m.found && approaching && x <= s_.x1) {
         events_.t_line1 = m.t;
         events_.z1 = z;
-        events_.candidate_line1 = events_.candidate = nearest_candidate(plan_.options.y_c, z);
-        preshape_ = opened(plan_.candidates[events_.candidate].q_goal, s_.preshape_open_deg * kDeg);
-        targets_ = preshape_;
+        retarget(nearest_candidate(plan_.options.y_c, z));
+        events_.candidate_line1 = events_.candidate;
         phase_ = Phase::Preshape;
         if (predictive_) aim(m);
       }
@@ -121,11 +122,9 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       if ((m.found && x <= s_.x2) || (predictive_ && predicted_past_line2(m))) {
         events_.t_line2 = m.t;
         events_.z2 = m.found ? z : NAN;
-        if (!predictive_) events_.candidate = nearest_candidate(plan_.options.y_c, z);
+        if (!predictive_) retarget(nearest_candidate(plan_.options.y_c, z));
         events_.vx_line2 = vx;
         events_.t_arrival = approaching ? m.t + (x - plan_.x3) / -vx : m.t;
-        preshape_ = opened(plan_.candidates[events_.candidate].q_goal, s_.preshape_open_deg * kDeg);
-        targets_ = preshape_;
         phase_ = Phase::Catching;
         if (predictive_) aim(m);
       }

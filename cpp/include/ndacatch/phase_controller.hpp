@@ -75,6 +75,7 @@ class PhaseController {
   int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
   bool predicted_past_line2(const BallObservation& m) const;
+  void retarget(int candidate);  // pre-shape toward that candidate's theta_goal
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
   double velocity_x() const;
 
