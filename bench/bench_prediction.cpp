@@ -17,6 +17,7 @@
 #include "ndacatch/camera.hpp"
 #include "ndacatch/render.hpp"
 #include "ndacatch/scenario.hpp"
+#include "ndacatch/trial.hpp"
 #include "ndacatch/triangulation.hpp"
 #include "ndacatch/world.hpp"
 #include "ndacatch/world_scene.hpp"
@@ -58,13 +59,7 @@ int main(int argc, char** argv) {
       BlobTrackerOptions bo;
       bo.ball_radius = wo.ball.radius;
       BlobTracker ta(a, bo), tb(b, bo);
-      BallEstimatorOptions eo;
-      eo.radius = wo.ball.radius;
-      eo.table.top_z = wo.table.top_z;
-      eo.table.restitution = wo.ball.restitution * wo.table.restitution;
-      eo.table.friction = wo.ball.friction * wo.table.friction;
-      eo.impact_step = wo.dt;
-      BallEstimator est(eo);
+      BallEstimator est(estimator_options(sc));
       std::vector<std::uint8_t> ia(ra.image_size()), ib(rb.image_size());
       std::mt19937_64 rng(f);
       RenderOptions ro;

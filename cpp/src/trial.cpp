@@ -75,8 +75,8 @@ struct Eye {
   BallMeasurement m;
 };
 
-// The estimator knows the world the scenario describes (not the trial's
-// perturbed draw: the controller never sees that).
+}  // namespace
+
 BallEstimatorOptions estimator_options(const Scenario& sc) {
   BallEstimatorOptions o;
   o.gravity = -sc.world.gravity.z();
@@ -94,8 +94,6 @@ BallEstimatorOptions estimator_options(const Scenario& sc) {
   o.restitution_std = std::max(o.restitution_std, sc.perturbations.restitution_std);
   return o;
 }
-
-}  // namespace
 
 TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0x70657274u};

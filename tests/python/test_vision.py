@@ -26,7 +26,7 @@ def test_render_and_track_a_world():
     cam = nc.Camera()
     img = cam.render(w)
     assert img.shape == (256, 256) and img.dtype == np.uint8
-    assert not img.flags.writeable or img.base is not None  # a view on the C++ buffer, not a copy
+    assert img.base is not None and not img.flags.owndata  # a view on the C++ buffer, not a copy
     tracker = nc.BlobTracker(cam)
     m = tracker.update(img)
     assert m.found and m.confidence > 0.5

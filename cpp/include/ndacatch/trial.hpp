@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "ndacatch/ball_estimator.hpp"
 #include "ndacatch/catch_planner.hpp"
 #include "ndacatch/hand_model.hpp"
 #include "ndacatch/scenario.hpp"
@@ -88,7 +89,11 @@ struct TrialOptions {
   bool time_stages = false;  // measure each stage per tick
 };
 
-// The plan must come from plan_catch_grasps(hand, scenario.planner).
+// The estimator's model of the scenario's world (not a trial's perturbed
+// draw: the controller never sees that).
+BallEstimatorOptions estimator_options(const Scenario& scenario);
+
+// The plan must come from plan_catch_grasps(hand, planner_options(scenario)).
 TrialResult run_trial(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
                       const TrialOptions& options = {});
 
