@@ -44,6 +44,7 @@ def trial_record(index: int, seed: int) -> dict:
     """Run trial `index` (seed `seed`) of the worker's scenario and return its record."""
     from ndacatch import catching  # noqa: PLC0415
 
+    _test_kill_hook(index)
     scenario = _worker["scenario"]
     r = catching.run_trial(scenario, seed, log=False)
     rec = {"trial": index, "seed": seed, "mode": scenario.mode}
@@ -52,6 +53,18 @@ def trial_record(index: int, seed: int) -> dict:
     rec["dropped_frames"] = int(r.dropped_frames)
     rec["perturbations"] = r.draw.to_dict()
     return rec
+
+
+def _test_kill_hook(index: int) -> None:
+    """For the reliability test: NDACATCH_TEST_KILL="trial:markerfile" makes the worker that
+    runs that trial SIGKILL itself, once (the marker file records that it happened)."""
+    spec = os.environ.get("NDACATCH_TEST_KILL")
+    if not spec:
+        return
+    trial, marker = spec.split(":", 1)
+    if int(trial) == index and not os.path.exists(marker):
+        Path(marker).write_text("killed")
+        os.kill(os.getpid(), 9)
 
 
 def _dask_trial(scenario_path, mode, index, seed):
@@ -141,6 +154,28 @@ def write_summary(out_dir, records) -> dict:
 
 # --- the campaign --------------------------------------------------------------------------
 
+def _run_pool(path, mode, seed, todo, workers, writer, bar, restarts: int = 5) -> None:
+    """Local worker processes. A worker that dies (killed, out of memory) breaks the pool;
+    the finished trials are already on disk, so a new pool runs the rest."""
+    from concurrent.futures.process import BrokenProcessPool  # noqa: PLC0415
+
+    pending = list(todo)
+    for attempt in range(restarts + 1):
+        try:
+            with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(path, mode)) as ex:
+                futures = {ex.submit(trial_record, i, seed + i): i for i in pending}
+                for fut in as_completed(futures):
+                    writer.write(fut.result())
+                    pending.remove(futures[fut])
+                    if bar:
+                        bar.update()
+            return
+        except BrokenProcessPool:
+            if attempt == restarts:
+                raise
+            print(f"campaign: a worker died; restarting the pool for {len(pending)} trials", file=sys.stderr)
+
+
 def _progress(total, initial, desc):
     try:
         from tqdm import tqdm  # noqa: PLC0415
@@ -194,12 +229,7 @@ def run_campaign(scenario=None, trials: int = 100, seed: int = 0, out_dir="out/c
                 if bar:
                     bar.update()
         else:
-            with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(str(path), mode)) as ex:
-                futures = [ex.submit(trial_record, i, seed + i) for i in todo]
-                for fut in as_completed(futures):
-                    writer.write(fut.result())
-                    if bar:
-                        bar.update()
+            _run_pool(str(path), mode, seed, todo, workers, writer, bar)
     finally:
         writer.close()
         if bar:

@@ -96,3 +96,12 @@ def test_report_and_bad_arguments(tmp_path, capsys):
         campaign.run_campaign(LATERAL, 0, 0, tmp_path / "x")
     with pytest.raises(ValueError, match="mode"):
         campaign.run_campaign(LATERAL, 2, 0, tmp_path / "x", mode="magic")
+
+
+def test_a_killed_worker_does_not_lose_or_repeat_a_trial(tmp_path, monkeypatch):
+    marker = tmp_path / "killed"
+    monkeypatch.setenv("NDACATCH_TEST_KILL", f"4:{marker}")
+    s = campaign.run_campaign(LATERAL, 10, 11, tmp_path / "w", workers=2, progress=False)
+    assert marker.exists()  # the worker running trial 4 was SIGKILLed mid-campaign
+    trials = sorted(r["trial"] for r in campaign.read_records(tmp_path / "w"))
+    assert trials == list(range(10)) and s["trials"] == 10
