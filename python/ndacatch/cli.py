@@ -1,4 +1,6 @@
-"""The `ndacatch` command line."""
+"""ndacatch: multi-fingered grasp analysis and high-manipulability ball catching with the
+NDA Hand, simulated at 1 kHz. `ndacatch catch` runs one throw (the main job), `campaign`
+many, `plan` the catching grasps, `analyze` seed 001's grasp properties."""
 
 from __future__ import annotations
 
