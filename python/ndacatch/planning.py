@@ -101,10 +101,10 @@ class Plan:
 
     @classmethod
     def from_dict(cls, d: dict) -> "Plan":
-        def arr(v, shape_tail=None):
-            a = np.array([np.nan if x is None else x for x in v] if v and not isinstance(v[0], list)
-                         else [[np.nan if x is None else x for x in row] for row in v], dtype=float)
-            return a
+        def arr(v):  # JSON null -> NaN, in vectors and matrices
+            if v and isinstance(v[0], list):
+                return np.array([[np.nan if x is None else x for x in row] for row in v], dtype=float)
+            return np.array([np.nan if x is None else x for x in v], dtype=float)
 
         def num(v):
             return float("nan") if v is None else float(v)

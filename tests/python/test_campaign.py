@@ -9,6 +9,7 @@ import time
 
 import pytest
 
+from ndacatch import OUTCOMES as nc_outcomes
 from ndacatch import campaign
 from ndacatch.catching import SCENARIO_DIR
 
@@ -37,7 +38,7 @@ def test_records_summary_and_resume(tmp_path):
     recs = _records(out)
     assert [r["trial"] for r in recs] == list(range(6)) and [r["seed"] for r in recs] == list(range(100, 106))
     for r in recs:
-        assert r["outcome"] in campaign_outcomes()
+        assert r["outcome"] in nc_outcomes
         assert set(r["perturbations"]) >= {"lateral_velocity", "release_offset", "restitution"}
     assert s["trials"] == 6 and s["caught"] == sum(r["outcome"] == "caught" for r in recs)
     assert json.loads((out / campaign.SUMMARY).read_text())["wilson95"] == list(campaign.wilson95(s["caught"], 6))
@@ -48,12 +49,6 @@ def test_records_summary_and_resume(tmp_path):
     again = _records(out)
     assert [r["trial"] for r in again] == list(range(6))  # every trial exactly once
     assert again == recs  # and the same records
-
-
-def campaign_outcomes():
-    from ndacatch import OUTCOMES
-
-    return OUTCOMES
 
 
 def test_same_records_from_1_and_2_workers_and_dask(tmp_path):
