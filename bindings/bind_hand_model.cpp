@@ -40,6 +40,30 @@ Eigen::VectorXd mid_range(const HandModel& h) {
   return (L.col(0) + L.col(1)) / 2;
 }
 
+std::vector<FingerContact> contacts_arg(const HandModel& h, const py::handle& fingers, const py::handle& points,
+                                        const py::handle& normals, const py::handle& models) {
+  const Eigen::MatrixXd P = py_convert::matrix(points, "points", 2, -1, 3);
+  const Eigen::MatrixXd N = py_convert::matrix(normals, "normals", 2, P.rows(), 3);
+  const auto mods = py_convert::models(models, P.rows());
+  if (!py::isinstance<py::sequence>(fingers) || py::isinstance<py::str>(fingers) ||
+      py::len(fingers) != static_cast<std::size_t>(P.rows()))
+    throw py::value_error("fingers must list one finger per contact (" + std::to_string(P.rows()) + ")");
+  std::vector<FingerContact> cs;
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    cs.push_back({finger_arg(h, fingers.cast<py::sequence>()[i]), P.row(i).transpose(), N.row(i).transpose(),
+                  mods[i]});
+  return cs;
+}
+
+// The Python ArmHand: a Hand known to sit on an arm (n_arm_joints > 0).
+struct ArmHandModel : HandModel {
+  explicit ArmHandModel(HandModel h) : HandModel(std::move(h)) {
+    if (n_arm_joints() == 0)
+      throw std::invalid_argument("the URDF has no arm: no revolute or prismatic joint between its root link and "
+                                  "the palm (where the fingers branch)");
+  }
+};
+
 template <class F>
 std::vector<std::string> names(const std::vector<F>& items) {
   std::vector<std::string> out;
@@ -89,6 +113,26 @@ void init_hand_model(py::module_& m) {
       .def_property_readonly("effort_limits", &HandModel::effort_limits, "(n_joints,) N m.")
       .def_property_readonly("total_mass", &HandModel::total_mass, "kg.")
       .def("mid_range", &mid_range, "The middle of every joint's range.")
+      .def_property_readonly("palm_link", [](const HandModel& h) { return h.links()[h.palm_link()].name; },
+                             "The link where the fingers branch; the arm ends there.")
+      .def_property_readonly("n_arm_joints", &HandModel::n_arm_joints, "Arm joints (0 for a hand alone).")
+      .def_property_readonly("arm_joint_names", [](const HandModel& h) { return names(h.arm_joints()); },
+                             "The arm's joints, root to palm (the order of arm_q).")
+      .def_property_readonly("arm_joint_types",
+                             [](const HandModel& h) {
+                               std::vector<std::string> out;
+                               for (const auto& j : h.arm_joints()) out.push_back(j.prismatic ? "prismatic" : "revolute");
+                               return out;
+                             })
+      .def_property_readonly("arm_joint_limits", &HandModel::arm_joint_limits,
+                             "(n_arm_joints, 2): lower, upper (m or rad).")
+      .def_property_readonly("arm_velocity_limits", &HandModel::arm_velocity_limits, "(n_arm_joints,) m/s or rad/s.")
+      .def_property_readonly("arm_effort_limits", &HandModel::arm_effort_limits, "(n_arm_joints,) N or N m.")
+      .def_property(
+          "arm_q", [](const HandModel& h) { return h.arm_q(); },
+          [](HandModel& h, const py::handle& q_a) { h.set_arm_q(py_convert::vector(q_a, "arm_q", h.n_arm_joints())); },
+          "The arm's coordinates (n_arm_joints,): every kinematic function uses them (home: 0).\n"
+          "Setting a value outside the limits raises ValueError.")
       .def(
           "link_pose",
           [](const HandModel& h, const py::handle& q, const py::handle& link) {
@@ -142,21 +186,35 @@ void init_hand_model(py::module_& m) {
           "hand_jacobian",
           [](const HandModel& h, const py::handle& q, const py::handle& fingers, const py::handle& points,
              const py::handle& normals, const py::handle& models) {
-            const Eigen::MatrixXd P = py_convert::matrix(points, "points", 2, -1, 3);
-            const Eigen::MatrixXd N = py_convert::matrix(normals, "normals", 2, P.rows(), 3);
-            const auto mods = py_convert::models(models, P.rows());
-            if (!py::isinstance<py::sequence>(fingers) || py::len(fingers) != static_cast<std::size_t>(P.rows()))
-              throw py::value_error("fingers must list one finger per contact (" + std::to_string(P.rows()) + ")");
-            std::vector<FingerContact> cs;
-            for (Eigen::Index i = 0; i < P.rows(); ++i)
-              cs.push_back({finger_arg(h, fingers.cast<py::sequence>()[i]), P.row(i).transpose(),
-                            N.row(i).transpose(), mods[i]});
-            return h.hand_jacobian(q_arg(h, q), cs);
+            return h.hand_jacobian(q_arg(h, q), contacts_arg(h, fingers, points, normals, models));
           },
           py::arg("q"), py::arg("fingers"), py::arg("points"), py::arg("normals"),
           py::arg("models") = ContactModel::HardFinger,
           "Hand Jacobian J (l, n_joints) in the contact frames of grasp_matrix(): J qdot = v_s for\n"
           "contacts of `fingers` at world `points` (m, 3) with inward `normals` (m, 3).")
+      .def(
+          "arm_jacobian",
+          [](const HandModel& h, const py::handle& q, const py::handle& fingers, const py::handle& points,
+             const py::handle& normals, const py::handle& models) {
+            return h.arm_jacobian(q_arg(h, q), contacts_arg(h, fingers, points, normals, models));
+          },
+          py::arg("q"), py::arg("fingers"), py::arg("points"), py::arg("normals"),
+          py::arg("models") = ContactModel::HardFinger,
+          "Arm Jacobian J_a (l, n_arm_joints) at the current arm_q, rows as hand_jacobian():\n"
+          "J_a qdot_a = v_s, the contact points carried rigidly with the palm (seed 001, section 4).")
+      .def(
+          "arm_hand_jacobian",
+          [](const HandModel& h, const py::handle& q, const py::handle& fingers, const py::handle& points,
+             const py::handle& normals, const py::handle& models) {
+            const auto cs = contacts_arg(h, fingers, points, normals, models);
+            const Eigen::VectorXd qv = q_arg(h, q);
+            Eigen::MatrixXd J(h.hand_jacobian(qv, cs).rows(), h.n_joints() + h.n_arm_joints());
+            J << h.hand_jacobian(qv, cs), h.arm_jacobian(qv, cs);
+            return J;
+          },
+          py::arg("q"), py::arg("fingers"), py::arg("points"), py::arg("normals"),
+          py::arg("models") = ContactModel::HardFinger,
+          "J_AHO = [J_HO J_a] (seed 001, eq. 4.1) from the model: (l, n_joints + n_arm_joints).")
       .def(
           "clearance",
           [](const HandModel& h, const py::handle& q, const py::handle& center, double radius,
@@ -196,6 +254,35 @@ void init_hand_model(py::module_& m) {
           py::arg("q"), "The collision primitives placed in the world at q (dicts: link, kind, pose, sizes).")
       .def("__repr__", [](const HandModel& h) {
         return "Hand('" + h.name() + "', fingers=" + std::to_string(h.n_fingers()) +
-               ", joints=" + std::to_string(h.n_joints()) + ")";
+               ", joints=" + std::to_string(h.n_joints()) + ", arm_joints=" + std::to_string(h.n_arm_joints()) + ")";
       });
+
+  py::class_<ArmHandModel, HandModel>(m, "ArmHand",
+                                      "A hand on an arm (seed 001, section 4): the Hand interface (q = the finger\n"
+                                      "joints) plus the arm's joints root -> palm, whose coordinates arm_q every\n"
+                                      "kinematic function uses. ArmHand.default() is the NDA Hand on its catching\n"
+                                      "stage (docs/nda_arm.md).")
+      .def_static(
+          "from_urdf",
+          [](const std::string& path, const py::object& hand_path) {
+            return ArmHandModel(hand_path.is_none()
+                                    ? HandModel::from_urdf_file(path)
+                                    : HandModel::from_arm_and_hand_files(path, hand_path.cast<std::string>()));
+          },
+          py::arg("path"), py::arg("hand_path") = py::none(),
+          "Load from one URDF of arm and hand, or from an arm URDF whose last fixed joint's child is\n"
+          "the root link of the hand URDF `hand_path` (the two are composed). Raises ValueError.")
+      .def_static(
+          "from_urdf_string",
+          [](const std::string& xml, const py::object& hand_xml) {
+            return ArmHandModel(HandModel::from_urdf_string(
+                hand_xml.is_none() ? xml : compose_urdf(xml, hand_xml.cast<std::string>())));
+          },
+          py::arg("xml"), py::arg("hand_xml") = py::none(), "As from_urdf, from URDF text.")
+      .def("__repr__", [](const ArmHandModel& h) {
+        return "ArmHand('" + h.name() + "', fingers=" + std::to_string(h.n_fingers()) +
+               ", joints=" + std::to_string(h.n_joints()) + ", arm_joints=" + std::to_string(h.n_arm_joints()) + ")";
+      });
+  m.def("compose_urdf", &compose_urdf, py::arg("arm_xml"), py::arg("hand_xml"),
+        "The URDF text of a hand on an arm: the hand's links and joints appended to the arm's robot.");
 }

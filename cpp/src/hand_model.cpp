@@ -132,7 +132,8 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
     for (const auto& c : it.link->collision_array) L.collisions.push_back(to_primitive(*c, lname));
     if (const auto& j = it.link->parent_joint) {
       L.origin = to_iso(j->parent_to_joint_origin_transform);
-      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
+      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS ||
+          j->type == urdf::Joint::PRISMATIC) {
         L.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
         if (!(L.axis.norm() > 1e-12)) throw std::invalid_argument("URDF joint '" + j->name + "' has a zero axis");
         L.axis.normalize();
@@ -140,6 +141,7 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
           throw std::invalid_argument("URDF joint '" + j->name + "' has no <limit>: joint limits are required");
         HandJoint J;
         J.name = j->name;
+        J.prismatic = j->type == urdf::Joint::PRISMATIC;
         J.lower = j->limits->lower;
         J.upper = j->limits->upper;
         J.velocity = j->limits->velocity;
@@ -153,7 +155,7 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
       } else if (j->type != urdf::Joint::FIXED) {
         const char* kinds[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
         throw std::invalid_argument("URDF joint '" + j->name + "' is " + kinds[j->type] +
-                                    ": a hand joint must be revolute (or fixed)");
+                                    ": a hand or arm joint must be revolute, prismatic or fixed");
       }
     }
     const int index = static_cast<int>(hand.links_.size());
@@ -172,8 +174,36 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
   std::sort(leaves.begin(), leaves.end(),
             [&](int a, int b) { return hand.links_[a].name < hand.links_[b].name; });
   if (leaves.empty()) throw std::invalid_argument("URDF hand has no fingers (no links beyond the root)");
+  auto root_path = [&](int l) {  // root ... l
+    std::vector<int> path;
+    for (; l >= 0; l = hand.links_[l].parent) path.push_back(l);
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
+  // The palm: where the fingers branch (their deepest common link); a single
+  // finger hangs from the root. Everything root -> palm is the arm.
+  std::vector<int> arm_path{0};
+  if (leaves.size() > 1) {
+    arm_path = root_path(leaves[0]);
+    for (int leaf : leaves) {
+      const std::vector<int> p = root_path(leaf);
+      std::size_t k = 0;
+      while (k < arm_path.size() && k < p.size() && arm_path[k] == p[k]) ++k;
+      arm_path.resize(k);
+    }
+  }
+  hand.palm_ = arm_path.back();
   std::vector<HandJoint> ordered;
   std::vector<int> remap(hand.joints_.size(), -1);
+  for (int l : arm_path) {
+    HandLink& L = hand.links_[l];
+    if (L.joint < 0) continue;
+    HandJoint J = hand.joints_[L.joint];
+    J.link = l;
+    L.arm_joint = static_cast<int>(hand.arm_joints_.size());
+    L.joint = -1;
+    hand.arm_joints_.push_back(J);
+  }
   for (int f = 0; f < static_cast<int>(leaves.size()); ++f) {
     const int tip = leaves[f];
     Finger F;
@@ -186,19 +216,20 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
                                   "' has no fingertip: its last link needs a sphere collision");
     F.tip_center = sphere->origin.translation();
     F.tip_radius = sphere->radius;
-    std::vector<int> path;
-    for (int l = tip; l > 0; l = hand.links_[l].parent) path.push_back(l);
-    std::reverse(path.begin(), path.end());
-    for (int l : path) {
-      HandLink& L = hand.links_[l];
+    const std::vector<int> full = root_path(tip);
+    for (std::size_t k = arm_path.size(); k < full.size(); ++k) {  // palm (exclusive) to tip
+      HandLink& L = hand.links_[full[k]];
       if (L.finger >= 0)
         throw std::invalid_argument("URDF fingers '" + hand.fingers_[L.finger].name + "' and '" + F.name +
-                                    "' share link '" + L.name + "': fingers must branch at the root");
+                                    "' share link '" + L.name + "': fingers must branch at the palm");
       L.finger = f;
       if (L.joint >= 0) {
-        remap[L.joint] = static_cast<int>(ordered.size());
         HandJoint J = hand.joints_[L.joint];
-        J.link = l;
+        if (J.prismatic)
+          throw std::invalid_argument("URDF joint '" + J.name + "' of finger '" + F.name +
+                                      "' is prismatic: finger joints must be revolute");
+        remap[L.joint] = static_cast<int>(ordered.size());
+        J.link = full[k];
         J.finger = f;
         F.joints.push_back(static_cast<int>(ordered.size()));
         ordered.push_back(J);
@@ -210,6 +241,9 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
   for (auto& L : hand.links_)
     if (L.joint >= 0) L.joint = remap[L.joint];
   hand.joints_ = ordered;
+  hand.arm_q_ = Eigen::VectorXd::Zero(hand.n_arm_joints());
+  for (int k = 0; k < hand.n_arm_joints(); ++k)  // home: 0, or the nearest limit
+    hand.arm_q_(k) = std::clamp(0.0, hand.arm_joints_[k].lower, hand.arm_joints_[k].upper);
 
   // Per link, the joints between it and the root (for Jacobians).
   hand.chain_.resize(hand.links_.size());
@@ -232,11 +266,6 @@ int HandModel::finger_index(const std::string& name) const {
   throw std::invalid_argument("unknown finger '" + name + "'");
 }
 
-Eigen::MatrixX2d HandModel::joint_limits() const {
-  Eigen::MatrixX2d L(n_joints(), 2);
-  for (int i = 0; i < n_joints(); ++i) L.row(i) << joints_[i].lower, joints_[i].upper;
-  return L;
-}
 
 Eigen::VectorXd HandModel::velocity_limits() const {
   Eigen::VectorXd v(n_joints());
@@ -256,6 +285,43 @@ double HandModel::total_mass() const {
   return m;
 }
 
+namespace {
+Eigen::MatrixX2d limits_of(const std::vector<HandJoint>& joints) {
+  Eigen::MatrixX2d L(joints.size(), 2);
+  for (std::size_t i = 0; i < joints.size(); ++i) L.row(i) << joints[i].lower, joints[i].upper;
+  return L;
+}
+}  // namespace
+
+Eigen::MatrixX2d HandModel::arm_joint_limits() const { return limits_of(arm_joints_); }
+
+Eigen::VectorXd HandModel::arm_velocity_limits() const {
+  Eigen::VectorXd v(n_arm_joints());
+  for (int i = 0; i < n_arm_joints(); ++i) v(i) = arm_joints_[i].velocity;
+  return v;
+}
+
+Eigen::VectorXd HandModel::arm_effort_limits() const {
+  Eigen::VectorXd v(n_arm_joints());
+  for (int i = 0; i < n_arm_joints(); ++i) v(i) = arm_joints_[i].effort;
+  return v;
+}
+
+Eigen::MatrixX2d HandModel::joint_limits() const { return limits_of(joints_); }
+
+void HandModel::set_arm_q(const Eigen::Ref<const Eigen::VectorXd>& q_a) {
+  if (q_a.size() != n_arm_joints())
+    throw std::invalid_argument("q_a must have " + std::to_string(n_arm_joints()) + " arm joint values, got " +
+                                std::to_string(q_a.size()));
+  if (!q_a.allFinite()) throw std::invalid_argument("q_a contains NaN or infinite values");
+  for (int k = 0; k < n_arm_joints(); ++k)
+    if (q_a(k) < arm_joints_[k].lower - 1e-9 || q_a(k) > arm_joints_[k].upper + 1e-9)
+      throw std::invalid_argument("q_a: arm joint '" + arm_joints_[k].name + "' = " + std::to_string(q_a(k)) +
+                                  " is outside its limits [" + std::to_string(arm_joints_[k].lower) + ", " +
+                                  std::to_string(arm_joints_[k].upper) + "]");
+  arm_q_ = q_a;
+}
+
 void HandModel::check_q(const Eigen::Ref<const Eigen::VectorXd>& q, const char* name) const {
   if (q.size() != n_joints())
     throw std::invalid_argument(std::string(name) + " must have " + std::to_string(n_joints()) +
@@ -271,6 +337,11 @@ std::vector<Eigen::Isometry3d> HandModel::link_poses(const Eigen::Ref<const Eige
     const HandLink& L = links_[l];
     T[l] = T[L.parent] * L.origin;
     if (L.joint >= 0) T[l].linear() = T[l].linear() * Eigen::AngleAxisd(q(L.joint), L.axis).toRotationMatrix();
+    if (L.arm_joint >= 0) {
+      const double a = arm_q_(L.arm_joint);
+      if (arm_joints_[L.arm_joint].prismatic) T[l].translation() += T[l].linear() * (a * L.axis);
+      else T[l].linear() = T[l].linear() * Eigen::AngleAxisd(a, L.axis).toRotationMatrix();
+    }
   }
   return T;
 }
@@ -338,6 +409,61 @@ Eigen::MatrixXd HandModel::hand_jacobian(const Eigen::Ref<const Eigen::VectorXd>
     row += rows;
   }
   return J;
+}
+
+Eigen::MatrixXd HandModel::arm_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        const std::vector<FingerContact>& contacts) const {
+  const Eigen::MatrixXd J_hand = hand_jacobian(q, contacts);  // checks the contacts
+  const auto T = link_poses(q);
+  Eigen::MatrixXd J(J_hand.rows(), n_arm_joints());
+  Eigen::Matrix3Xd Jp(3, n_arm_joints()), Jw(3, n_arm_joints());
+  int row = 0;
+  for (const auto& c : contacts) {
+    // The contact point moves with the palm: a rigid-body motion per arm joint.
+    for (int k = 0; k < n_arm_joints(); ++k) {
+      const int l = arm_joints_[k].link;
+      const Eigen::Vector3d z = T[l].linear() * links_[l].axis;
+      if (arm_joints_[k].prismatic) {
+        Jp.col(k) = z;
+        Jw.col(k).setZero();
+      } else {
+        Jp.col(k) = z.cross(c.point - T[l].translation());
+        Jw.col(k) = z;
+      }
+    }
+    const int rows = contact_rows(c.model);
+    J.middleRows(row, rows) = contact_jacobian(contact_frame(c.normal), Jp, Jw, rows);
+    row += rows;
+  }
+  return J;
+}
+
+HandModel HandModel::from_arm_and_hand_files(const std::string& arm_path, const std::string& hand_path) {
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::invalid_argument("cannot read URDF file '" + path + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return from_urdf_string(compose_urdf(read(arm_path), read(hand_path)));
+}
+
+std::string compose_urdf(const std::string& arm_xml, const std::string& hand_xml) {
+  // The body of each <robot>: after the end of its opening tag, before </robot>.
+  auto body = [](const std::string& xml, const char* which, std::size_t& open_end, std::size_t& close) {
+    const std::size_t open = xml.find("<robot");
+    open_end = open == std::string::npos ? open : xml.find('>', open);
+    close = xml.rfind("</robot>");
+    if (open_end == std::string::npos || close == std::string::npos || close < open_end)
+      throw std::invalid_argument(std::string("malformed URDF: the ") + which +
+                                  " URDF has no <robot> ... </robot> element");
+  };
+  std::size_t arm_open, arm_close, hand_open, hand_close;
+  body(arm_xml, "arm", arm_open, arm_close);
+  body(hand_xml, "hand", hand_open, hand_close);
+  return arm_xml.substr(0, arm_close) + hand_xml.substr(hand_open + 1, hand_close - hand_open - 1) +
+         arm_xml.substr(arm_close);
 }
 
 }  // namespace ndacatch

@@ -9,6 +9,7 @@ J qdot = v_s, J_AHO = [J_HO J_a].
 
 from ndacatch._core import (
     DEFAULT_RTOL,
+    ArmHand,
     ArmHandAnalysis,
     ContactModel,
     GraspAnalysis,
@@ -32,6 +33,7 @@ from ndacatch._core import (
     analyze_arm_hand,
     analyze_grasp,
     arm_hand_jacobian,
+    compose_urdf,
     contact_frame,
     contact_rows,
     grasp_matrix,
@@ -41,7 +43,7 @@ from ndacatch._core import (
     planar_grasp_matrix,
 )
 from ndacatch import examples
-from ndacatch.data import NDA_HAND_URDF
+from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF
 from ndacatch.planning import Candidate, Plan, plan_catch_grasps
 from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
 
@@ -52,6 +54,15 @@ def _nda_hand() -> Hand:
 
 
 Hand.nda = staticmethod(_nda_hand)
+
+
+def _default_arm_hand() -> ArmHand:
+    """The NDA Hand on its catching stage: nda_arm.urdf composed with nda_hand.urdf
+    (arm joints arm_y, arm_z (prismatic, m) and arm_roll (rad); docs/nda_arm.md)."""
+    return ArmHand.from_urdf(str(NDA_ARM_URDF), str(NDA_HAND_URDF))
+
+
+ArmHand.default = staticmethod(_default_arm_hand)
 
 
 def _camera_render(self, world, noise_std: float = 0.0, seed: int = 0):
@@ -83,6 +94,8 @@ __all__ = [
     "Candidate",
     "GraspAnalysis",
     "Hand",
+    "ArmHand",
+    "compose_urdf",
     "Manipulability",
     "NDA_HAND_URDF",
     "Plan",

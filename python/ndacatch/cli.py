@@ -42,7 +42,42 @@ def load_matrix(path: str, name: str) -> np.ndarray:
     return a
 
 
+def _analyze_catch(args) -> int:
+    """HO vs AHO for a catch planned with the NDA Hand on its arm (issue 7)."""
+    from ndacatch import ArmHand  # noqa: PLC0415
+    from ndacatch.arm_planning import plan_arm_hand_grasp  # noqa: PLC0415
+
+    try:
+        r = plan_arm_hand_grasp(ArmHand.default(), args.catch, model=args.model)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+    x, y, z = r.ball_center
+    fixed = r.fixed_hand
+    if args.json:
+        print(json.dumps({"ball_center": r.ball_center.tolist(), "model": r.model, "feasible": r.feasible,
+                          "reason": r.reason, "q_arm": r.q_arm.tolist(), "arm_joint_names": r.arm_joint_names,
+                          "sigma": None if not r.feasible else r.sigma, "report": r.report,
+                          "fixed_hand": {"feasible": fixed.feasible, "reason": fixed.reason,
+                                         "sigma": fixed.sigma if fixed.feasible else None,
+                                         "report": r.fixed_report}}, indent=2))
+        return 0 if r.feasible else 1
+    head = f"Catch at ({x:.3f}, {y:.3f}, {z:.3f}) m, {r.model} contacts, NDA Hand on its arm"
+    print(head)
+    print("fixed hand (arm at home): " + (f"feasible, sigma {fixed.sigma:.4g}" if fixed.feasible
+                                          else f"infeasible: {fixed.reason}"))
+    if not r.feasible:
+        print(f"arm + hand: no grasp found: {r.reason}")
+        return 1
+    arm = ", ".join(f"{n} {v:+.4f}" for n, v in zip(r.arm_joint_names, r.q_arm))
+    print(f"arm + hand: q_a = [{arm}] ({r.evaluations} plans tried), sigma {r.sigma:.4g}")
+    print()
+    print(format_report(r.report, "The planned grasp, HO (fingers only) and AHO (J_AHO = [J_HO J_a])"))
+    return 0
+
+
 def cmd_analyze(args) -> int:
+    if args.catch is not None:
+        return _analyze_catch(args)
     if args.G or args.J:
         if not (args.G and args.J):
             raise CliError("give both --G and --J (and optionally --J-arm)")
@@ -158,6 +193,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--J-arm", dest="J_arm", help="arm Jacobian J_a (l x n_qa): adds the AHO analysis")
     p.add_argument("--rtol", type=float, default=1e-9, help="relative rank tolerance (default 1e-9)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.add_argument("--catch", nargs=3, type=float, metavar=("X", "Y", "Z"),
+                   help="plan a catch of the ball centred at (X, Y, Z) m with the NDA Hand on its arm and "
+                        "compare the HO and AHO properties (e.g. --catch 0.07 0.1 0 --model soft_finger)")
+    p.add_argument("--model", default="hard_finger", choices=["frictionless", "hard_finger", "soft_finger"],
+                   help="contact model for --catch (default hard_finger)")
     p.set_defaults(func=cmd_analyze)
 
     p = sub.add_parser("catch", help="one throw of a catching scenario, with its pictures")

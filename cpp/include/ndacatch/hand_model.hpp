@@ -1,6 +1,12 @@
 // A multi-fingered hand read from URDF (urdfdom): fingers as chains from the
-// root to each fingertip, forward kinematics, point Jacobians, and the hand
+// palm to each fingertip, forward kinematics, point Jacobians, and the hand
 // Jacobian in the contact frames of given contacts.
+//
+// The hand may sit on an arm (seed 001, section 4): the palm is the link where
+// the fingers branch, and the movable joints between the URDF root and the
+// palm (revolute or prismatic) are the arm's. q always means the finger
+// joints; the arm's coordinates q_a are the model's state (set_arm_q), like
+// the base pose, so every finger-level function works unchanged on an arm.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,7 +31,8 @@ struct Primitive {
 struct HandLink {
   std::string name;
   int parent = -1;  // parent link index (-1: the root)
-  int joint = -1;   // index into q of the joint to the parent (-1: fixed or root)
+  int joint = -1;   // index into q of the joint to the parent (-1: fixed, root or arm)
+  int arm_joint = -1;  // index into q_a of the arm joint to the parent (-1: none)
   int finger = -1;  // finger index (-1: the palm / root side)
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent -> joint frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // joint axis in the joint frame
@@ -39,7 +46,8 @@ struct HandJoint {
   std::string name;
   int link = -1;    // child link index
   int finger = -1;
-  double lower = 0, upper = 0, velocity = 0, effort = 0;
+  double lower = 0, upper = 0, velocity = 0, effort = 0;  // rad or m; rad/s or m/s; N m or N
+  bool prismatic = false;  // arm joints only; finger joints are revolute
 };
 
 struct Finger {
@@ -65,6 +73,10 @@ class HandModel {
   // a fingertip sphere, no fingers, missing limits.
   static HandModel from_urdf_string(const std::string& xml);
   static HandModel from_urdf_file(const std::string& path);
+  // A hand on an arm: the arm's URDF ends in a fixed joint whose child is the
+  // hand's root link, which only the hand's URDF defines (the hand is
+  // described once). See compose_urdf().
+  static HandModel from_arm_and_hand_files(const std::string& arm_path, const std::string& hand_path);
 
   const std::string& name() const { return name_; }
   int n_joints() const { return static_cast<int>(joints_.size()); }
@@ -78,6 +90,16 @@ class HandModel {
   Eigen::VectorXd velocity_limits() const;
   Eigen::VectorXd effort_limits() const;
   double total_mass() const;
+  int palm_link() const { return palm_; }
+
+  // The arm (empty for a hand alone): joints root -> palm, and their coordinates.
+  int n_arm_joints() const { return static_cast<int>(arm_joints_.size()); }
+  const std::vector<HandJoint>& arm_joints() const { return arm_joints_; }
+  Eigen::MatrixX2d arm_joint_limits() const;
+  Eigen::VectorXd arm_velocity_limits() const;
+  Eigen::VectorXd arm_effort_limits() const;
+  void set_arm_q(const Eigen::Ref<const Eigen::VectorXd>& q_a);  // throws: size, NaN, outside the limits
+  const Eigen::VectorXd& arm_q() const { return arm_q_; }
 
   // The hand's base pose in the world (default identity).
   void set_base(const Eigen::Isometry3d& base) { base_ = base; }
@@ -105,6 +127,10 @@ class HandModel {
   // finger make J the block diagonal of seed 001 eq. (2.6).
   Eigen::MatrixXd hand_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
                                 const std::vector<FingerContact>& contacts) const;
+  // J_a (l x n_arm_joints): the same contact rows for the arm's joint rates at
+  // the current q_a (seed 001, section 4); [hand_jacobian arm_jacobian] is J_AHO.
+  Eigen::MatrixXd arm_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
+                               const std::vector<FingerContact>& contacts) const;
 
   void check_q(const Eigen::Ref<const Eigen::VectorXd>& q, const char* name = "q") const;
 
@@ -113,8 +139,15 @@ class HandModel {
   std::vector<HandLink> links_;  // parents before children
   std::vector<HandJoint> joints_;
   std::vector<Finger> fingers_;
-  std::vector<std::vector<int>> chain_;  // per link: joint indices from the root
+  std::vector<std::vector<int>> chain_;  // per link: finger joint indices from the palm
+  std::vector<HandJoint> arm_joints_;    // root to palm
+  Eigen::VectorXd arm_q_;
+  int palm_ = 0;
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
 };
+
+// The URDF of a hand on an arm: the hand's links and joints appended to the
+// arm's robot. Throws std::invalid_argument when either is not a <robot>.
+std::string compose_urdf(const std::string& arm_xml, const std::string& hand_xml);
 
 }  // namespace ndacatch
