@@ -16,6 +16,7 @@ void init_trial(py::module_& m) {
       .def_readonly("name", &Scenario::name)
       .def_readonly("mode", &Scenario::mode)
       .def_readonly("hand_urdf", &Scenario::hand_urdf)
+      .def_readonly("arm_urdf", &Scenario::arm_urdf, "Arm mode: the arm URDF (empty: the built-in catching stage).")
       .def_readonly("duration", &Scenario::duration)
       .def_property_readonly("planner", &planner_options,
                              "PlannerOptions of the catching grasps in this mode (predictive adds the lateral rows).")
@@ -44,6 +45,7 @@ void init_trial(py::module_& m) {
         d["close_lead"] = s.control.close_lead;
         d["squeeze_deg"] = s.control.squeeze_deg;
         d["hold_time"] = s.control.hold_time;
+        d["reach_tolerance"] = s.control.reach_tolerance;
         return d;
       })
       .def_property_readonly("perturbations", [](const Scenario& s) {
@@ -68,7 +70,7 @@ void init_trial(py::module_& m) {
             validate(c);
             return c;
           },
-          py::arg("mode"), "A copy in another mode ('paper' or 'predictive').")
+          py::arg("mode"), "A copy in another mode ('paper', 'predictive' or 'arm').")
       .def("__repr__", [](const Scenario& s) { return "Scenario('" + s.name + "', mode='" + s.mode + "')"; });
 
   py::class_<TrialDraw>(m, "TrialDraw", "What one trial drew from its seed (the scenario's perturbations).")
@@ -100,7 +102,7 @@ void init_trial(py::module_& m) {
 
   py::class_<TrialResult>(m, "TrialResult", "The result of one catching trial (see ndacatch.run_trial).")
       .def_readonly("outcome", &TrialResult::outcome,
-                    "'caught', 'missed', 'bounced_off', 'dropped', 'late' or 'lost_track'.")
+                    "'caught', 'missed', 'bounced_off', 'dropped', 'late', 'lost_track' or 'out_of_reach'.")
       .def_readonly("detail", &TrialResult::detail)
       .def_readonly("seed", &TrialResult::seed)
       .def_readonly("t_line1", &TrialResult::t_line1)
@@ -121,6 +123,15 @@ void init_trial(py::module_& m) {
       .def_readonly("lateral_deviation", &TrialResult::lateral_deviation,
                     "True y where the ball's free flight crosses line 3 (m), extrapolated from line 2.")
       .def_readonly("dropped_frames", &TrialResult::dropped_frames)
+      .def_readonly("reach_error", &TrialResult::reach_error,
+                    "Arm mode: distance (m) of the chosen grasp from the predicted crossing at line 2.")
+      .def_readonly("arm_limit_excess", &TrialResult::arm_limit_excess,
+                    "Largest excess of an arm joint beyond its position limit over the trial (m or rad).")
+      .def_readonly("arm_speed_ratio", &TrialResult::arm_speed_ratio,
+                    "Largest |arm joint velocity| / its velocity limit over the trial.")
+      .def_property_readonly("arm_q", [](const TrialResult& r) { return r.log.arm_q; },
+                             "1 kHz log of the arm's coordinates (N, n_arm_joints).")
+      .def_property_readonly("arm_q_target", [](const TrialResult& r) { return r.log.arm_q_target; })
       .def_property_readonly("t", [](const TrialResult& r) { return r.log.t; }, "1 kHz log: time (s).")
       .def_property_readonly("ball_true", [](const TrialResult& r) { return r.log.ball_true; })
       .def_property_readonly("ball_measured", [](const TrialResult& r) { return r.log.ball_measured; },

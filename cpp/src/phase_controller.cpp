@@ -1,5 +1,6 @@
 #include "ndacatch/phase_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -22,12 +23,35 @@ const char* phase_name(Phase p) {
 }
 
 PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
-                                 bool predictive)
-    : plan_(plan), hand_(hand), s_(settings), predictive_(predictive) {
+                                 bool predictive, bool arm)
+    : plan_(plan), hand_(hand), s_(settings), predictive_(predictive || arm), arm_(arm) {
   bool any = false;
   for (const auto& c : plan.candidates) any |= c.feasible;
   if (!any) throw std::invalid_argument("the plan has no feasible catching candidate");
   if (plan.q_standby.size() != hand.n_joints()) throw std::invalid_argument("the plan does not fit the hand");
+  arm_home_ = hand.arm_q();
+  if (arm_) {
+    // The stages: prismatic arm joints whose axis is world y or z at home.
+    HandModel home = hand;
+    home.set_arm_q(Eigen::VectorXd::Zero(hand.n_arm_joints()).cwiseMax(hand.arm_joint_limits().col(0))
+                       .cwiseMin(hand.arm_joint_limits().col(1)));
+    const auto T = home.link_poses(plan.q_standby);
+    for (int k = 0; k < hand.n_arm_joints(); ++k) {
+      const HandJoint& J = hand.arm_joints()[k];
+      if (!J.prismatic) continue;
+      const Eigen::Vector3d a = T[J.link].linear() * hand.links()[J.link].axis;
+      if (std::abs(std::abs(a.y()) - 1) < 1e-9 && arm_y_ < 0) arm_y_ = k, arm_sign_(0) = a.y() > 0 ? 1 : -1;
+      if (std::abs(std::abs(a.z()) - 1) < 1e-9 && arm_z_ < 0) arm_z_ = k, arm_sign_(1) = a.z() > 0 ? 1 : -1;
+    }
+    if (arm_y_ < 0 || arm_z_ < 0)
+      throw std::invalid_argument("arm mode needs an arm with prismatic joints along world y and z");
+    double best = -1;
+    for (int i = 0; i < static_cast<int>(plan.candidates.size()); ++i) {
+      const CatchCandidate& c = plan.candidates[i];
+      if (c.feasible && c.y_c == plan.options.y_c && c.sigma > best) best = c.sigma, aho_candidate_ = i;
+    }
+    if (aho_candidate_ < 0) throw std::invalid_argument("arm mode: the plan has no feasible candidate on the y_c row");
+  }
   reset();
 }
 
@@ -36,7 +60,23 @@ void PhaseController::reset() {
   events_ = ControllerEvents{};
   targets_ = plan_.q_standby;
   preshape_ = plan_.q_standby;
+  arm_targets_ = arm_home_;
   recent_.clear();
+}
+
+Eigen::Vector2d PhaseController::place_arm(const Eigen::Vector2d& yz) {
+  const CatchCandidate& c = plan_.candidates[aho_candidate_];
+  const Eigen::MatrixX2d L = hand_.arm_joint_limits();
+  const int k[2] = {arm_y_, arm_z_};
+  const double want[2] = {yz.x() - c.y_c, yz.y() - c.z_c};
+  Eigen::Vector2d rel = yz;
+  for (int i = 0; i < 2; ++i) {
+    // Arm coordinates are displacements from home along the stage's axis.
+    const double q = std::clamp(arm_home_(k[i]) + arm_sign_(i) * want[i], L(k[i], 0), L(k[i], 1));
+    arm_targets_(k[i]) = q;
+    rel(i) -= arm_sign_(i) * (q - arm_home_(k[i]));
+  }
+  return rel;
 }
 
 int PhaseController::nearest_candidate(double y, double z) const {
@@ -92,7 +132,10 @@ void PhaseController::aim(const BallObservation& m) {
   if (!m.prediction_valid || !std::isfinite(m.t_cross) || !m.yz_cross.allFinite()) return;
   events_.y_pred = m.yz_cross.x();
   events_.z_pred = m.yz_cross.y();
-  const int c = nearest_candidate(m.yz_cross.x(), m.yz_cross.y());
+  const Eigen::Vector2d yz = arm_ ? place_arm(m.yz_cross) : Eigen::Vector2d(m.yz_cross);
+  const int c = nearest_candidate(yz.x(), yz.y());
+  const CatchCandidate& cc = plan_.candidates[c];
+  events_.reach_error = std::hypot(cc.y_c - yz.x(), cc.z_c - yz.y());
   if (c != events_.candidate) retarget(c);
   if (phase_ == Phase::Catching) events_.t_arrival = m.t_cross;
 }
@@ -108,6 +151,9 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
   const double x = m.position.x(), z = m.position.z();
   switch (phase_) {
     case Phase::Standby:
+      // The arm needs the whole flight after the bounce: it follows the
+      // prediction from the first one, before the fingers pre-shape.
+      if (arm_ && m.prediction_valid && m.yz_cross.allFinite()) place_arm(m.yz_cross);
       if (m.found && approaching && x <= s_.x1) {
         events_.t_line1 = m.t;
         events_.z1 = z;
@@ -127,6 +173,10 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
         events_.t_arrival = approaching ? m.t + (x - plan_.x3) / -vx : m.t;
         phase_ = Phase::Catching;
         if (predictive_) aim(m);
+        if (arm_ && std::isfinite(events_.reach_error) && events_.reach_error > s_.reach_tolerance) {
+          events_.out_of_reach = true;  // decided before the catch: the hand stays open
+          phase_ = Phase::Holding;
+        }
       }
       break;
     case Phase::Catching:

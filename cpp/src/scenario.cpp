@@ -95,6 +95,7 @@ Scenario from_table(const toml::table& root) {
   r.text("name", s.name);
   r.text("mode", s.mode);
   r.text("hand_urdf", s.hand_urdf);
+  r.text("arm_urdf", s.arm_urdf);
   r.number("duration", s.duration);
 
   Reader ball = r.sub("ball");
@@ -158,6 +159,7 @@ Scenario from_table(const toml::table& root) {
   ctl.number("squeeze_deg", s.control.squeeze_deg);
   ctl.number("squeeze_delay", s.control.squeeze_delay);
   ctl.number("hold_time", s.control.hold_time);
+  ctl.number("reach_tolerance", s.control.reach_tolerance);
   ctl.number("servo_bandwidth_hz", s.world.servo.bandwidth_hz);
   ctl.finish();
 
@@ -210,7 +212,10 @@ Scenario from_table(const toml::table& root) {
 }  // namespace
 
 void validate(const Scenario& s) {
-  if (s.mode != "paper" && s.mode != "predictive") fail("mode", "must be \"paper\" or \"predictive\", got \"" + s.mode + "\"");
+  if (s.mode != "paper" && s.mode != "predictive" && s.mode != "arm")
+    fail("mode", "must be \"paper\", \"predictive\" or \"arm\", got \"" + s.mode + "\"");
+  if (!(s.control.reach_tolerance >= 0 && s.control.reach_tolerance <= 0.1))
+    fail("control.reach_tolerance", "must be in [0, 0.1] m");
   if (!(s.duration > 0 && s.duration <= 60)) fail("duration", "must be in (0, 60] s");
   const auto& c = s.control;
   if (!(c.x1 > c.x2 && c.x2 > s.planner.x_c))
@@ -255,7 +260,7 @@ void validate(const Scenario& s) {
 
 PlannerOptions planner_options(const Scenario& s) {
   PlannerOptions o = s.planner;
-  o.y_extra = s.mode == "predictive" ? s.lateral_rows : std::vector<double>{};
+  o.y_extra = s.mode != "paper" ? s.lateral_rows : std::vector<double>{};
   return o;
 }
 

@@ -112,7 +112,9 @@ TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
   return d;
 }
 
-void TrialLog::resize(Eigen::Index n, Eigen::Index joints) {
+void TrialLog::resize(Eigen::Index n, Eigen::Index joints, Eigen::Index arm_joints) {
+  arm_q.conservativeResize(n, arm_joints);
+  arm_q_target.conservativeResize(n, arm_joints);
   t.conservativeResize(n);
   ball_true.conservativeResize(n, 3);
   ball_measured.conservativeResize(n, 3);
@@ -136,8 +138,11 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   wo.bounce_lateral_velocity = draw.lateral_velocity;
   if (wo.release.position.z() < wo.table.top_z + wo.ball.radius)
     wo.release.position.z() = wo.table.top_z + wo.ball.radius;
+  const bool predictive = sc.mode != "paper", with_arm = sc.mode == "arm";
+  if (with_arm && hand.n_arm_joints() == 0)
+    throw std::invalid_argument("mode \"arm\" needs a hand on an arm (an ArmHand), this hand has no arm joints");
   World world(hand, wo);
-  const bool predictive = sc.mode == "predictive";
+  HandModel live = hand;  // the kinematics with the simulated arm's coordinates
   // The seed's camera; the predictive mode adds the second of a stereo pair.
   std::vector<Eye> eyes;
   eyes.emplace_back(Camera::high_speed_default(sc.camera.width, sc.camera.height), sc.world.ball.radius, predictive);
@@ -146,7 +151,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
                                       sc.camera.width, sc.camera.height, sc.camera.stereo_fov_deg * M_PI / 180.0),
                       sc.world.ball.radius, true);
   BallEstimator estimator(estimator_options(sc));
-  PhaseController controller(plan, hand, sc.control, predictive);
+  PhaseController controller(plan, hand, sc.control, predictive, with_arm);
   std::mt19937_64 rng(seed);                                       // sensor noise
   std::mt19937_64 drop_rng(seed ^ 0x64726f7066726d73ull);          // dropped frames
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -170,9 +175,15 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   TrialResult r;
   r.seed = seed;
   r.draw = draw;
-  if (opt.log) r.log.resize(n, hand.n_joints());
-  std::deque<Eigen::VectorXd> pending;  // commands waiting out the latency
-  for (int i = 0; i < sc.control.latency_ticks + draw.extra_latency; ++i) pending.push_back(plan.q_standby);
+  const int n_arm = hand.n_arm_joints();
+  if (opt.log) r.log.resize(n, hand.n_joints(), n_arm);
+  struct Command { Eigen::VectorXd q, arm_q; };
+  std::deque<Command> pending;  // commands waiting out the latency
+  for (int i = 0; i < sc.control.latency_ticks + draw.extra_latency; ++i)
+    pending.push_back({plan.q_standby, controller.arm_targets()});
+  const Eigen::MatrixX2d arm_limits = hand.arm_joint_limits();
+  const Eigen::VectorXd arm_speed = hand.arm_velocity_limits();
+  Eigen::VectorXd pose(hand.n_joints() + n_arm);
 
   // Referee state.
   bool contact = false, crossed_line2 = false, between_fingers = false;
@@ -190,7 +201,11 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
 
     t0 = Clock::now();
     const Eigen::Vector3d ball = world.ball_position();
-    const Scene scene = make_scene(hand, pose_cache.update(world.q()), ball, world.ball_velocity(), wo, {}, occluders,
+    const Eigen::VectorXd q_now = world.q(), arm_now = world.arm_q();
+    pose << q_now, arm_now;
+    const Eigen::VectorXd& shown = pose_cache.update(pose);
+    if (n_arm > 0) live.set_arm_q(shown.tail(n_arm).cwiseMax(arm_limits.col(0)).cwiseMin(arm_limits.col(1)));
+    const Scene scene = make_scene(live, shown.head(hand.n_joints()), ball, world.ball_velocity(), wo, {}, occluders,
                                    pose_cache.moving());
     for (Eye& e : eyes) e.renderer.render(scene, e.image.data(), e.image.size(), ro);
     if (opt.time_stages) r.times.render.push_back(us_since(t0));
@@ -228,8 +243,10 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
       obs.yz_cross = c.yz;
       obs.vx_cross = c.velocity.x();
     }
-    pending.push_back(controller.update(obs));
-    world.set_joint_targets(pending.front());  // the command of `latency_ticks` frames ago
+    const Eigen::VectorXd& q_cmd = controller.update(obs);
+    pending.push_back({q_cmd, controller.arm_targets()});
+    world.set_joint_targets(pending.front().q);  // the command of `latency_ticks` frames ago
+    if (n_arm > 0) world.set_arm_targets(pending.front().arm_q);
     pending.pop_front();
     if (opt.time_stages) r.times.control.push_back(us_since(t0));
 
@@ -241,10 +258,25 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
       r.log.confidence(tick) = m.confidence;
       r.log.q.row(tick) = world.q().transpose();
       r.log.q_target.row(tick) = world.reference().target().transpose();
+      if (n_arm > 0) {
+        r.log.arm_q.row(tick) = arm_now.transpose();
+        r.log.arm_q_target.row(tick) = world.arm_reference().target().transpose();
+      }
       r.log.phase(tick) = static_cast<int>(controller.phase());
     }
 
     // Referee.
+    if (n_arm > 0) {
+      const Eigen::VectorXd qd_arm = world.arm_qd();
+      for (int k = 0; k < n_arm; ++k) {
+        r.arm_limit_excess = std::max({r.arm_limit_excess, arm_limits(k, 0) - arm_now(k), arm_now(k) - arm_limits(k, 1)});
+        r.arm_speed_ratio = std::max(r.arm_speed_ratio, std::abs(qd_arm(k)) / arm_speed(k));
+      }
+    }
+    if (controller.events().out_of_reach) {
+      r.outcome = "out_of_reach";
+      decided = true;
+    }
     if (ball.x() <= sc.control.x2) crossed_line2 = true;
     if (std::isnan(r.lateral_deviation) && ball.x() <= sc.control.x2) {
       // Where the free flight would cross line 3 sideways, from line 2 (the
@@ -294,7 +326,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
         r.catch_point = ball;
         if (thumb && fingers.size() >= 2) {
           r.outcome = "caught";
-          r.sigma_achieved = achieved_sigma(hand, world.q(), ball, contacts);
+          r.sigma_achieved = achieved_sigma(live, world.q(), ball, contacts);
         } else {
           r.outcome = fingers.empty() ? "bounced_off" : "dropped";
           r.detail = "not held by two fingers with the thumb at t_contact + hold_time";
@@ -304,7 +336,11 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
     }
   }
   const ControllerEvents& e = controller.events();
-  if (r.outcome != "caught") {
+  r.reach_error = e.reach_error;
+  if (e.out_of_reach) {
+    r.detail = "the predicted crossing is " + std::to_string(e.reach_error * 1000) +
+               " mm from the nearest grasp within the arm's limits";
+  } else if (r.outcome != "caught") {
     if (std::isnan(e.t_line2) && crossed_line2) {
       r.outcome = "lost_track";
       r.detail = std::isnan(e.z1) ? "no measurement at line 1" : "no measurement at line 2";
@@ -325,7 +361,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   r.candidate_line1 = e.candidate_line1;
   if (r.candidate >= 0) r.sigma_planned = plan.candidates[r.candidate].sigma;
   r.duration = tick * dt;
-  if (opt.log) r.log.resize(tick, hand.n_joints());  // trim to the ticks run
+  if (opt.log) r.log.resize(tick, hand.n_joints(), n_arm);  // trim to the ticks run
   return r;
 }
 

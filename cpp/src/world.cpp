@@ -61,6 +61,8 @@ void check_options(const WorldOptions& o) {
   pos(o.servo.flexion_acceleration, "servo.flexion_acceleration");
   pos(o.servo.bandwidth_hz, "servo.bandwidth_hz");
   pos(o.servo.damping_ratio, "servo.damping_ratio");
+  pos(o.servo.arm_linear_acceleration, "servo.arm_linear_acceleration");
+  pos(o.servo.arm_angular_acceleration, "servo.arm_angular_acceleration");
   if (2.0 * M_PI * o.servo.bandwidth_hz * o.dt > 0.3)
     // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
     throw std::invalid_argument("servo.bandwidth_hz too high for dt: needs 2 pi f dt <= 0.3");
@@ -75,24 +77,32 @@ btCollisionShape* make_shape(const Primitive& p) {
   return nullptr;
 }
 
-// The diagonal of the joint-space mass matrix at q: the inertia of everything
-// beyond joint j about its axis. Sets each servo's gains.
+// The diagonal of the joint-space mass matrix: the inertia of everything
+// beyond the joint at link jl about its axis (its mass for a prismatic joint).
+// Sets each servo's gains.
+double inertia_beyond(const HandModel& hand, const std::vector<Eigen::Isometry3d>& T, int jl, bool prismatic) {
+  const auto& links = hand.links();
+  const Eigen::Vector3d z = T[jl].linear() * links[jl].axis, o = T[jl].translation();
+  double I = 0;
+  for (int l = jl; l < static_cast<int>(links.size()); ++l) {
+    int a = l;  // is l in the subtree of jl? (parents come before children)
+    while (a > jl) a = links[a].parent;
+    if (a != jl) continue;
+    if (prismatic) {
+      I += links[l].mass;
+      continue;
+    }
+    const Eigen::Vector3d c = T[l] * links[l].com;
+    const Eigen::Vector3d zl = T[l].linear().transpose() * z;
+    I += links[l].mass * z.cross(c - o).squaredNorm() + zl.dot(links[l].inertia * zl);
+  }
+  return I;
+}
+
 Eigen::VectorXd effective_joint_inertia(const HandModel& hand, const Eigen::VectorXd& q) {
   const auto T = hand.link_poses(q);
-  const auto& links = hand.links();
-  Eigen::VectorXd I = Eigen::VectorXd::Zero(hand.n_joints());
-  for (int j = 0; j < hand.n_joints(); ++j) {
-    const int jl = hand.joints()[j].link;
-    const Eigen::Vector3d z = T[jl].linear() * links[jl].axis, o = T[jl].translation();
-    for (int l = jl; l < static_cast<int>(links.size()); ++l) {
-      int a = l;  // is l in the subtree of jl?
-      while (a > jl) a = links[a].parent;
-      if (a != jl) continue;
-      const Eigen::Vector3d c = T[l] * links[l].com;
-      const Eigen::Vector3d zl = T[l].linear().transpose() * z;
-      I(j) += links[l].mass * z.cross(c - o).squaredNorm() + zl.dot(links[l].inertia * zl);
-    }
-  }
+  Eigen::VectorXd I(hand.n_joints());
+  for (int j = 0; j < hand.n_joints(); ++j) I(j) = inertia_beyond(hand, T, hand.joints()[j].link, false);
   return I;
 }
 
@@ -136,6 +146,8 @@ World::World(const HandModel& hand, WorldOptions options) : hand_(hand), options
     options_.q_initial = (L.col(0) + L.col(1)) / 2;
   }
   hand_.check_q(options_.q_initial, "q_initial");
+  if (options_.arm_q_initial.size() == 0) options_.arm_q_initial = hand_.arm_q();
+  hand_.set_arm_q(options_.arm_q_initial);  // checks size, NaN and limits
   reset();
 }
 
@@ -157,16 +169,22 @@ void World::build() {
   btMultiBody& mb = *bt_->hand;
   mb.setBaseWorldTransform(bt(Eigen::Isometry3d(hand_.base() * Eigen::Translation3d(links[0].com))));
   joint_link_.assign(hand_.n_joints(), -1);
+  arm_link_.assign(hand_.n_arm_joints(), -1);
   for (int l = 1; l <= n_links; ++l) {
     const HandLink& L = links[l];
     const HandLink& P = links[L.parent];
     const btQuaternion rot_parent_to_this = bt(Eigen::Matrix3d(L.origin.linear().transpose()));
     const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(L.origin.translation() - P.com));
     const btVector3 pivot_to_com = bt(L.com);
-    if (L.joint >= 0) {
+    const bool prismatic = L.arm_joint >= 0 && hand_.arm_joints()[L.arm_joint].prismatic;
+    if (prismatic) {
+      mb.setupPrismatic(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
+                        parent_com_to_pivot, pivot_to_com, true);
+      arm_link_[L.arm_joint] = l - 1;
+    } else if (L.joint >= 0 || L.arm_joint >= 0) {
       mb.setupRevolute(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
                        parent_com_to_pivot, pivot_to_com, true);
-      joint_link_[L.joint] = l - 1;
+      (L.joint >= 0 ? joint_link_[L.joint] : arm_link_[L.arm_joint]) = l - 1;
     } else {
       mb.setupFixed(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, parent_com_to_pivot,
                     pivot_to_com, true);
@@ -213,6 +231,16 @@ void World::build() {
       a_max(F.joints[k]) = k == 0 ? options_.servo.joint1_acceleration : options_.servo.flexion_acceleration;
   const Eigen::MatrixX2d L = hand_.joint_limits();
   reference_ = JointReference(L.col(0), L.col(1), hand_.velocity_limits(), a_max);
+  const auto& arm = hand_.arm_joints();
+  const Eigen::MatrixX2d LA = hand_.arm_joint_limits();
+  Eigen::VectorXd arm_a_max(hand_.n_arm_joints());
+  for (int k = 0; k < hand_.n_arm_joints(); ++k) {
+    arm_a_max(k) = arm[k].prismatic ? options_.servo.arm_linear_acceleration : options_.servo.arm_angular_acceleration;
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, arm_link_[k], LA(k, 0), LA(k, 1));
+    w.addMultiBodyConstraint(limit.get());
+    bt_->constraints.push_back(std::move(limit));
+  }
+  arm_reference_ = JointReference(LA.col(0), LA.col(1), hand_.arm_velocity_limits(), arm_a_max);
 
   // The backdrop (the table is not a Bullet body: see table_bounce.hpp).
   auto make_static = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& center, double restitution,
@@ -257,6 +285,7 @@ void World::reset() {
   build();
   steps_ = 0;
   bounced_ = false;
+  set_arm_state(options_.arm_q_initial);
   set_hand_state(options_.q_initial);
   const Release& r = options_.release;
   set_ball(r.position, r.velocity, r.spin);
@@ -281,7 +310,26 @@ void World::step(int n) {
       const double tau = joint_inertia_(j) * (w * w * e + 2.0 * zeta * w * de + qdd_ref(j));
       mb.addJointTorque(bl, std::clamp(tau, -joints[j].effort, joints[j].effort));
     }
+    if (hand_.n_arm_joints() > 0) {
+      // The same servo law for the arm; prismatic stages also carry their
+      // load's weight (feed-forward), as a real stage's current loop does.
+      const auto T = hand_.link_poses(q());
+      const Eigen::VectorXd ad_before = arm_reference_.velocity();
+      arm_reference_.step(options_.dt);
+      const auto& arm = hand_.arm_joints();
+      for (int k = 0; k < hand_.n_arm_joints(); ++k) {
+        const int jl = arm[k].link, bl = arm_link_[k];
+        const double I = inertia_beyond(hand_, T, jl, arm[k].prismatic);
+        const double e = arm_reference_.position()(k) - mb.getJointPos(bl);
+        const double de = arm_reference_.velocity()(k) - mb.getJointVel(bl);
+        const double add = (arm_reference_.velocity()(k) - ad_before(k)) / options_.dt;
+        double f = I * (w * w * e + 2.0 * zeta * w * de + add);
+        if (arm[k].prismatic) f -= I * options_.gravity.dot(T[jl].linear() * hand_.links()[jl].axis);
+        mb.addJointTorque(bl, std::clamp(f, -arm[k].effort, arm[k].effort));
+      }
+    }
     bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step; clears the torques
+    sync_arm();
     resolve_table();
     ++steps_;
   }
@@ -345,6 +393,41 @@ Eigen::VectorXd World::qd() const {
 }
 
 void World::set_joint_targets(const Eigen::VectorXd& q) { reference_.set_target(q); }
+
+Eigen::VectorXd World::arm_q() const {
+  Eigen::VectorXd q(hand_.n_arm_joints());
+  for (int k = 0; k < hand_.n_arm_joints(); ++k) q(k) = bt_->hand->getJointPos(arm_link_[k]);
+  return q;
+}
+
+Eigen::VectorXd World::arm_qd() const {
+  Eigen::VectorXd qd(hand_.n_arm_joints());
+  for (int k = 0; k < hand_.n_arm_joints(); ++k) qd(k) = bt_->hand->getJointVel(arm_link_[k]);
+  return qd;
+}
+
+void World::set_arm_targets(const Eigen::VectorXd& q_a) { arm_reference_.set_target(q_a); }
+
+void World::sync_arm() {
+  if (hand_.n_arm_joints() == 0) return;
+  // The limit constraints allow a sliver of overshoot; the model takes none.
+  const Eigen::MatrixX2d L = hand_.arm_joint_limits();
+  hand_.set_arm_q(arm_q().cwiseMax(L.col(0)).cwiseMin(L.col(1)));
+}
+
+void World::set_arm_state(const Eigen::VectorXd& q_a) {
+  hand_.set_arm_q(q_a);  // checks size, NaN and limits
+  btMultiBody& mb = *bt_->hand;
+  for (int k = 0; k < hand_.n_arm_joints(); ++k) {
+    mb.setJointPos(arm_link_[k], q_a(k));
+    mb.setJointVel(arm_link_[k], 0.0);
+  }
+  arm_reference_.reset(q_a);
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  mb.forwardKinematics(scratch_q, scratch_m);
+  mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+}
 
 void World::set_hand_state(const Eigen::VectorXd& q) {
   hand_.check_q(q, "q");

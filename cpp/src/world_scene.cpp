@@ -48,7 +48,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           b.size = p.size;
           b.color = Eigen::Vector3d::Constant(gray);
           b.id = id++;
-          b.dynamic = hand_moving && links[l].finger >= 0;  // the palm never moves
+          b.dynamic = hand_moving && (links[l].finger >= 0 || hand.n_arm_joints() > 0);  // the palm moves on an arm
           s.boxes.push_back(b);
           break;
         }

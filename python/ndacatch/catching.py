@@ -18,7 +18,7 @@ from ndacatch.data import DATA_DIR
 
 SCENARIO_DIR = DATA_DIR / "scenarios"
 DEFAULT_SCENARIO = SCENARIO_DIR / "paper.toml"
-OUTCOMES = ("caught", "missed", "bounced_off", "dropped", "late", "lost_track")
+OUTCOMES = ("caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach")
 
 _plans: dict = {}
 _hands: dict = {}
@@ -33,19 +33,29 @@ def load_scenario(path=None):
     return _core._load_scenario_file(str(p))
 
 
-def scenario_hand(scenario):
-    """The hand of a scenario (its hand_urdf, or the NDA Hand), loaded once."""
-    from ndacatch import Hand  # noqa: PLC0415
+def _hand_key(scenario) -> tuple:
+    return (scenario.hand_urdf or "", (scenario.arm_urdf or "<default>") if scenario.mode == "arm" else None)
 
-    key = scenario.hand_urdf or ""
+
+def scenario_hand(scenario):
+    """The hand of a scenario (its hand_urdf, or the NDA Hand), loaded once; in arm mode the
+    ArmHand of its arm_urdf (default: the built-in catching stage) carrying that hand."""
+    from ndacatch import ArmHand, Hand  # noqa: PLC0415
+    from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF  # noqa: PLC0415
+
+    key = _hand_key(scenario)
     if key not in _hands:
-        _hands[key] = Hand.from_urdf(key) if key else Hand.nda()
+        hand_path = scenario.hand_urdf or str(NDA_HAND_URDF)
+        if key[1] is None:
+            _hands[key] = Hand.from_urdf(hand_path)
+        else:
+            _hands[key] = ArmHand.from_urdf(scenario.arm_urdf or str(NDA_ARM_URDF), hand_path)
     return _hands[key]
 
 
 def _planner_key(scenario) -> tuple:
     o = scenario.planner
-    return (scenario.hand_urdf, o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.y_extra), tuple(o.primary_angles_deg),
+    return (_hand_key(scenario), o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.y_extra), tuple(o.primary_angles_deg),
             o.offset_limit_deg, o.model, o.min_clearance, o.standby_open_deg, o.ball_speed_x, o.x2,
             o.max_evaluations)
 
@@ -62,7 +72,7 @@ def run_trial(scenario=None, seed: int = 0, *, log: bool = True, time_stages: bo
     """Run one throw of `scenario` (default: the built-in paper scenario) with `seed`.
 
     Returns a TrialResult: outcome ('caught', 'missed', 'bounced_off', 'dropped', 'late',
-    'lost_track'), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
+    'lost_track', 'out_of_reach'), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
     sigma_achieved, catch_point, and 1 kHz logs (t, ball_true, ball_measured, q, q_target,
     phase). The same scenario and seed give the same result.
     """
@@ -98,7 +108,12 @@ def trial_summary(result, scenario=None) -> dict:
         "catch_point": [_num(v) for v in result.catch_point],
         "fingers_holding": list(result.fingers_holding),
         "duration": float(result.duration),
+        "lateral_deviation": _num(result.lateral_deviation),
     }
+    if result.arm_q.shape[1] or not math.isnan(result.reach_error):
+        d["reach_error"] = _num(result.reach_error)
+        d["arm_limit_excess"] = float(result.arm_limit_excess)
+        d["arm_speed_ratio"] = float(result.arm_speed_ratio)
     if scenario is not None:
         plan = scenario_plan(scenario)
         if result.candidate >= 0:

@@ -21,6 +21,15 @@
 // begins. The line-2 decision also happens without a measurement there, when
 // the prediction says the ball has crossed line 2 (the second camera may lose
 // it near the hand).
+//
+// Arm mode (predictive with the hand on an arm, issue 7): the plan's grasp
+// with the largest sigma on the y_c row is the AHO choice; from the first
+// valid prediction on (already in standby) the arm's y and z stages carry
+// that candidate's catching point to the predicted crossing, within their
+// limits. What the limits leave over the hand takes up as in predictive mode
+// (the nearest candidate of all rows, relative to the arm). If at the line-2
+// decision the nearest candidate is farther than reach_tolerance from the
+// predicted crossing, the ball is out of reach and the hand does not close.
 #pragma once
 
 #include <Eigen/Core>
@@ -54,12 +63,17 @@ struct ControllerEvents {
   double y_pred = NAN, z_pred = NAN;  // predictive: the last prediction used (m)
   double t_arrival = NAN;         // predicted arrival at line 3 (s)
   int candidate_line1 = -1, candidate = -1;
+  // Arm mode.
+  double reach_error = NAN;  // distance (m) of the chosen candidate from the predicted crossing
+  bool out_of_reach = false;  // decided at line 2
 };
 
 class PhaseController {
  public:
+  // arm: arm mode (implies predictive); the hand must have prismatic arm
+  // joints along world y and z at home.
   PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
-                  bool predictive = false);
+                  bool predictive = false, bool arm = false);
 
   // One tick: the newest measurement in, the joint targets out.
   const Eigen::VectorXd& update(const BallObservation& m);
@@ -68,6 +82,7 @@ class PhaseController {
   Phase phase() const { return phase_; }
   const ControllerEvents& events() const { return events_; }
   const Eigen::VectorXd& targets() const { return targets_; }
+  const Eigen::VectorXd& arm_targets() const { return arm_targets_; }  // n_arm_joints (home outside arm mode)
   // The configuration the hand is meant to have reached before the ball arrives.
   const Eigen::VectorXd& preshape() const { return preshape_; }
 
@@ -76,16 +91,20 @@ class PhaseController {
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
   bool predicted_past_line2(const BallObservation& m) const;
   void retarget(int candidate);  // pre-shape toward that candidate's theta_goal
+  Eigen::Vector2d place_arm(const Eigen::Vector2d& yz);  // arm mode: returns yz relative to the arm
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
   double velocity_x() const;
 
   const CatchPlan& plan_;
   const HandModel& hand_;
   ControlSettings s_;
-  bool predictive_ = false;
+  bool predictive_ = false, arm_ = false;
+  int arm_y_ = -1, arm_z_ = -1;            // arm joints moving the palm along world y and z
+  Eigen::Vector2d arm_sign_ = Eigen::Vector2d::Ones();
+  int aho_candidate_ = -1;                 // arm mode: the grasp the arm carries to the ball
   Phase phase_ = Phase::Standby;
   ControllerEvents events_;
-  Eigen::VectorXd targets_, preshape_;
+  Eigen::VectorXd targets_, preshape_, arm_home_, arm_targets_;
   std::deque<BallObservation> recent_;  // found measurements, newest last
 };
 

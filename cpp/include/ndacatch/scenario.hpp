@@ -41,6 +41,10 @@ struct ControlSettings {
   double squeeze_deg = 10.0;      // holding: joints 2 and 3 beyond theta_goal
   double squeeze_delay = 0.0;     // s after the predicted arrival before squeezing
   double hold_time = 0.5;         // s after first contact that "caught" is judged on
+  // Arm mode: at the line-2 decision, a ball whose predicted crossing lies
+  // farther than this from every candidate the hand can reach from the arm's
+  // limits is out of reach (the hand does not try).
+  double reach_tolerance = 0.006;  // m
 };
 
 // Per-trial random spreads, each drawn from the trial's seed (all default 0:
@@ -61,13 +65,17 @@ struct Perturbations {
 
 struct Scenario {
   std::string name = "paper";
-  std::string mode = "paper";   // "paper" (the seed's strategy); "predictive" comes later
+  // "paper": the seed's strategy (one camera, the plane y = 0); "predictive":
+  // stereo, a ballistic estimator and lateral candidates; "arm": predictive
+  // with the hand on an arm that carries it to the predicted crossing.
+  std::string mode = "paper";
   std::string hand_urdf;        // empty: the built-in NDA Hand
+  std::string arm_urdf;         // arm mode; empty: the built-in catching stage (nda_arm.urdf)
   WorldOptions world;
   CameraSettings camera;
   ControlSettings control;
   PlannerOptions planner;             // the seed's candidates: the y_c row
-  std::vector<double> lateral_rows;   // [planner] y rows beyond y_c, used in predictive mode only
+  std::vector<double> lateral_rows;   // [planner] y rows beyond y_c, used in predictive and arm modes only
   Perturbations perturbations;
   double duration = 1.2;        // s of simulated time per trial
 };

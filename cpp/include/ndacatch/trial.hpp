@@ -19,7 +19,10 @@
 //   its line-2 decision while the ball did cross line 2, and it was not
 //   caught;
 // - missed: the ball never was between two fingers: it flew past, or only
-//   glanced off one finger or the palm and flew on.
+//   glanced off one finger or the palm and flew on;
+// - out_of_reach (arm mode): at its line-2 decision the controller found the
+//   predicted crossing farther than control.reach_tolerance from every grasp
+//   the hand can reach from within the arm's limits; the trial ends there.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,10 +43,11 @@ struct TrialLog {
   Eigen::MatrixX3d ball_measured;  // N x 3, NaN where the tracker had no ball
   Eigen::VectorXd confidence;      // N
   Eigen::MatrixXd q, q_target;     // N x n_joints
+  Eigen::MatrixXd arm_q, arm_q_target;  // N x n_arm_joints (0 columns for a hand alone)
   Eigen::VectorXi phase;           // N, Phase values
 
   // Sizes every log to n ticks, keeping the first ones (to trim after an early end).
-  void resize(Eigen::Index n, Eigen::Index joints);
+  void resize(Eigen::Index n, Eigen::Index joints, Eigen::Index arm_joints = 0);
 };
 
 struct StageTimes {  // per tick, microseconds
@@ -79,6 +83,11 @@ struct TrialResult {
   TrialDraw draw;
   double lateral_deviation = NAN;  // true y where the free flight crosses line 3 (m), taken at line 2
   int dropped_frames = 0;
+  // Arm: the chosen grasp's distance from the predicted crossing at line 2,
+  // and how the arm kept its limits (largest excess beyond a position limit
+  // in m or rad, largest |velocity| / velocity limit), over every tick.
+  double reach_error = NAN;
+  double arm_limit_excess = 0.0, arm_speed_ratio = 0.0;
   double duration = 0.0;             // simulated seconds
   TrialLog log;
   StageTimes times;

@@ -52,6 +52,9 @@ struct ServoParams {
   // every joint, and w dt small enough for explicit 1 kHz integration.
   double bandwidth_hz = 40.0;
   double damping_ratio = 1.0;
+  // Arm joints (docs/nda_arm.md): linear-motor stages and a wrist roll.
+  double arm_linear_acceleration = 50.0;    // m/s^2
+  double arm_angular_acceleration = 300.0;  // rad/s^2
 };
 
 struct WorldOptions {
@@ -62,6 +65,7 @@ struct WorldOptions {
   double dt = 1e-3;  // one Bullet step per tick
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   Eigen::VectorXd q_initial;  // empty: the middle of the joint ranges
+  Eigen::VectorXd arm_q_initial;  // empty: the model's arm_q (home)
   // Sideways velocity (m/s, along y) the first table bounce gives the ball: the
   // seed's failure cause, a rubber ball's bounce leaving the vertical plane.
   double bounce_lateral_velocity = 0.0;
@@ -100,6 +104,12 @@ class World {
   void set_joint_targets(const Eigen::VectorXd& q);  // followed within the limits
   void set_hand_state(const Eigen::VectorXd& q);     // teleport, at rest
   const JointReference& reference() const { return reference_; }
+  // The arm carrying the hand (none for a hand alone): servoed like the fingers.
+  Eigen::VectorXd arm_q() const;
+  Eigen::VectorXd arm_qd() const;
+  void set_arm_targets(const Eigen::VectorXd& q_a);  // followed within the limits
+  void set_arm_state(const Eigen::VectorXd& q_a);    // teleport, at rest
+  const JointReference& arm_reference() const { return arm_reference_; }
   std::vector<WorldContact> contacts() const;
 
   const HandModel& hand() const { return hand_; }
@@ -112,9 +122,12 @@ class World {
   HandModel hand_;  // a copy: the world owns everything it steps
   WorldOptions options_;
   std::unique_ptr<Bullet> bt_;
-  JointReference reference_;
+  void sync_arm();  // the model's arm_q follows the simulated arm
+  JointReference reference_, arm_reference_;
   std::vector<int> joint_link_;  // bullet link index of each hand joint
+  std::vector<int> arm_link_;    // bullet link index of each arm joint
   Eigen::VectorXd joint_inertia_;  // effective inertia about each joint axis (kg m^2)
+  Eigen::VectorXd arm_inertia_;    // ... and each arm joint (kg or kg m^2)
   long steps_ = 0;
   bool bounced_ = false;  // the first table impact happened
 };
