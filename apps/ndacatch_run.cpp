@@ -25,7 +25,7 @@ using namespace ndacatch;
 namespace {
 
 struct Args {
-  std::string scenario, urdf;
+  std::string scenario, urdf, arm_urdf;  // arm_urdf: for mode "arm"
   int trials = 10;
   unsigned long long seed = 0;
   bool json = false;
@@ -34,7 +34,7 @@ struct Args {
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
-               "ndacatch_run: %s\nusage: ndacatch_run --scenario FILE --urdf FILE [--trials N] [--seed S] [--mode M] [--json]\n",
+               "ndacatch_run: %s\nusage: ndacatch_run --scenario FILE --urdf FILE [--arm-urdf FILE] [--trials N] [--seed S] [--mode M] [--json]\n",
                why.c_str());
   std::exit(2);
 }
@@ -49,6 +49,8 @@ Args parse(int argc, char** argv) {
     };
     if (k == "--scenario") a.scenario = value();
     else if (k == "--urdf") a.urdf = value();
+    else if (k == "--arm-urdf") a.arm_urdf = value();
+    else if (k == "--mode") a.mode = value();
     else if (k == "--trials") {
       const std::string v = value();
       char* end = nullptr;
@@ -87,7 +89,11 @@ int main(int argc, char** argv) {
   try {
     Scenario sc = load_scenario_file(a.scenario);
     if (!a.mode.empty()) sc.mode = a.mode;
-    const HandModel hand = HandModel::from_urdf_file(sc.hand_urdf.empty() ? a.urdf : sc.hand_urdf);
+    const std::string hand_path = sc.hand_urdf.empty() ? a.urdf : sc.hand_urdf;
+    const std::string arm_path = sc.arm_urdf.empty() ? a.arm_urdf : sc.arm_urdf;
+    if (sc.mode == "arm" && arm_path.empty()) usage("mode \"arm\" needs --arm-urdf (or the scenario's arm_urdf)");
+    const HandModel hand = sc.mode == "arm" ? HandModel::from_arm_and_hand_files(arm_path, hand_path)
+                                            : HandModel::from_urdf_file(hand_path);
     const auto p0 = std::chrono::steady_clock::now();
     const CatchPlan plan = plan_catch_grasps(hand, planner_options(sc));
     const double plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();

@@ -60,6 +60,7 @@ void init_trial(py::module_& m) {
         d["camera_noise_std"] = P.camera_noise_std;
         d["dropped_frames"] = P.dropped_frames;
         d["extra_latency_max"] = P.extra_latency_max;
+        d["lateral_velocity_max"] = P.lateral_velocity_max;
         return d;
       })
       .def(

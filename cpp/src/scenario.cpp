@@ -166,6 +166,7 @@ Scenario from_table(const toml::table& root) {
   Reader pt = r.sub("perturbations");
   Perturbations& P = s.perturbations;
   pt.number("lateral_velocity_std", P.lateral_velocity_std);
+  pt.number("lateral_velocity_max", P.lateral_velocity_max);
   pt.number("release_position_std", P.release_position_std);
   pt.number("release_speed_std", P.release_speed_std);
   pt.number("release_spin_std", P.release_spin_std);
@@ -244,12 +245,13 @@ void validate(const Scenario& s) {
   if (b.friction < 0 || s.world.table.friction < 0) fail("friction", "must be >= 0");
   const Perturbations& P = s.perturbations;
   for (const auto& [v, name] : {std::pair{P.lateral_velocity_std, "lateral_velocity_std"},
+                                {P.lateral_velocity_max, "lateral_velocity_max"},
                                 {P.release_position_std, "release_position_std"},
                                 {P.release_speed_std, "release_speed_std"}, {P.release_spin_std, "release_spin_std"},
                                 {P.restitution_std, "restitution_std"}, {P.friction_std, "friction_std"},
                                 {P.camera_noise_std, "camera_noise_std"}})
     if (v < 0) fail(std::string("perturbations.") + name, "must be >= 0");
-  if (P.lateral_velocity_std > 5 || P.release_position_std > 0.2 || P.release_speed_std > 0.5)
+  if (P.lateral_velocity_std > 5 || P.lateral_velocity_max > 5 || P.release_position_std > 0.2 || P.release_speed_std > 0.5)
     fail("perturbations", "spreads that large make no sense for this experiment");
   if (P.dropped_frames < 0 || P.dropped_frames > 1) fail("perturbations.dropped_frames", "must be a probability");
   if (P.extra_latency_max < 0 || P.extra_latency_max > 100)

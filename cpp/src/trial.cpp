@@ -109,6 +109,8 @@ TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
   d.friction = std::max(0.0, sc.world.ball.friction + P.friction_std * N(rng));
   d.camera_noise_std = std::clamp(sc.camera.noise_std + P.camera_noise_std * N(rng), 0.0, 36.0);
   d.extra_latency = static_cast<int>(rng() % static_cast<std::uint64_t>(P.extra_latency_max + 1));
+  // Appended after the others, so that older scenarios draw what they drew.
+  d.lateral_velocity += P.lateral_velocity_max * std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
   return d;
 }
 

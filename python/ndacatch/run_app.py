@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from ndacatch import _core
-from ndacatch.data import DATA_DIR, NDA_HAND_URDF
+from ndacatch.data import DATA_DIR, NDA_ARM_URDF, NDA_HAND_URDF
 
 
 def binary() -> Path:
@@ -21,6 +21,8 @@ def main(argv=None) -> int:
         args += ["--scenario", str(DATA_DIR / "scenarios" / "paper.toml")]
     if "--urdf" not in args:
         args += ["--urdf", str(NDA_HAND_URDF)]
+    if "--arm-urdf" not in args:
+        args += ["--arm-urdf", str(NDA_ARM_URDF)]
     exe = binary()
     if not exe.exists():
         print(f"ndacatch-run: the C++ app is not installed ({exe})", file=sys.stderr)

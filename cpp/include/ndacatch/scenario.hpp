@@ -49,10 +49,11 @@ struct ControlSettings {
 
 // Per-trial random spreads, each drawn from the trial's seed (all default 0:
 // the nominal throw). Normal distributions with these standard deviations,
-// except dropped_frames (a probability per frame) and extra_latency_max
-// (a uniform integer 0..max of extra ticks).
+// except dropped_frames (a probability per frame), extra_latency_max (a
+// uniform integer 0..max of extra ticks) and lateral_velocity_max (uniform).
 struct Perturbations {
   double lateral_velocity_std = 0.0;  // m/s added along y at the bounce
+  double lateral_velocity_max = 0.0;  // m/s: plus a uniform draw in [-max, max] (sweeps)
   double release_position_std = 0.0;  // m, per axis
   double release_speed_std = 0.0;     // relative, scales the release velocity
   double release_spin_std = 0.0;      // rad/s, per axis
