@@ -123,9 +123,9 @@ void PhaseController::retarget(int candidate) {
   targets_ = preshape_;
 }
 
-bool PhaseController::predicted_past_line2(const BallObservation& m) const {
+bool PhaseController::predicted_past(const BallObservation& m, double line) const {
   if (!m.prediction_valid || !std::isfinite(m.vx_cross) || m.vx_cross >= 0) return false;
-  return m.t >= m.t_cross - (s_.x2 - plan_.x3) / -m.vx_cross;
+  return m.t >= m.t_cross - (line - plan_.x3) / -m.vx_cross;
 }
 
 void PhaseController::aim(const BallObservation& m) {
@@ -154,10 +154,12 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       // The arm needs the whole flight after the bounce: it follows the
       // prediction from the first one, before the fingers pre-shape.
       if (arm_ && m.prediction_valid && m.yz_cross.allFinite()) place_arm(m.yz_cross);
-      if (m.found && approaching && x <= s_.x1) {
+      // Predictive: also without a measurement when the prediction says the
+      // ball crossed line 1 (far off the plane it may be outside a camera).
+      if ((m.found && approaching && x <= s_.x1) || (predictive_ && predicted_past(m, s_.x1))) {
         events_.t_line1 = m.t;
-        events_.z1 = z;
-        retarget(nearest_candidate(plan_.options.y_c, z));
+        events_.z1 = m.found ? z : m.yz_cross.y();
+        retarget(nearest_candidate(plan_.options.y_c, events_.z1));
         events_.candidate_line1 = events_.candidate;
         phase_ = Phase::Preshape;
         if (predictive_) aim(m);
@@ -165,7 +167,7 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       break;
     case Phase::Preshape:
       if (predictive_) aim(m);
-      if ((m.found && x <= s_.x2) || (predictive_ && predicted_past_line2(m))) {
+      if ((m.found && x <= s_.x2) || (predictive_ && predicted_past(m, s_.x2))) {
         events_.t_line2 = m.t;
         events_.z2 = m.found ? z : NAN;
         if (!predictive_) retarget(nearest_candidate(plan_.options.y_c, z));

@@ -18,9 +18,9 @@
 // From line 1 on, every tick with a valid prediction re-picks the candidate
 // nearest the predicted (y, z) among all lateral rows of the plan, and the
 // predicted time replaces the line-2 arrival estimate, until the closing
-// begins. The line-2 decision also happens without a measurement there, when
-// the prediction says the ball has crossed line 2 (the second camera may lose
-// it near the hand).
+// begins. The line-1 and line-2 decisions also happen without a measurement
+// there, when the prediction says the ball has crossed the line (a camera may
+// lose it near the hand or far off the plane).
 //
 // Arm mode (predictive with the hand on an arm, issue 7): the plan's grasp
 // with the largest sigma on the y_c row is the AHO choice; from the first
@@ -89,7 +89,7 @@ class PhaseController {
  private:
   int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
-  bool predicted_past_line2(const BallObservation& m) const;
+  bool predicted_past(const BallObservation& m, double line) const;  // the prediction says: crossed it
   void retarget(int candidate);  // pre-shape toward that candidate's theta_goal
   Eigen::Vector2d place_arm(const Eigen::Vector2d& yz);  // arm mode: returns yz relative to the arm
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
