@@ -32,3 +32,10 @@ target_compile_definitions(ndacatch_trial_tests PRIVATE
   NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf"
   PAPER_TOML="${PROJECT_SOURCE_DIR}/python/ndacatch/data/scenarios/paper.toml")
 gtest_discover_tests(ndacatch_trial_tests DISCOVERY_TIMEOUT 120)
+
+add_executable(ndacatch_arm_tests test_arm_hand.cpp)
+target_link_libraries(ndacatch_arm_tests PRIVATE ndacatch_sim GTest::gtest_main)
+target_compile_definitions(ndacatch_arm_tests PRIVATE
+  NDA_HAND_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_hand.urdf"
+  NDA_ARM_URDF="${PROJECT_SOURCE_DIR}/python/ndacatch/data/nda_arm.urdf")
+gtest_discover_tests(ndacatch_arm_tests DISCOVERY_TIMEOUT 60)
