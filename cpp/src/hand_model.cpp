@@ -225,9 +225,6 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
       L.finger = f;
       if (L.joint >= 0) {
         HandJoint J = hand.joints_[L.joint];
-        if (J.prismatic)
-          throw std::invalid_argument("URDF joint '" + J.name + "' of finger '" + F.name +
-                                      "' is prismatic: finger joints must be revolute");
         remap[L.joint] = static_cast<int>(ordered.size());
         J.link = full[k];
         J.finger = f;
@@ -336,10 +333,10 @@ std::vector<Eigen::Isometry3d> HandModel::link_poses(const Eigen::Ref<const Eige
   for (std::size_t l = 1; l < links_.size(); ++l) {
     const HandLink& L = links_[l];
     T[l] = T[L.parent] * L.origin;
-    if (L.joint >= 0) T[l].linear() = T[l].linear() * Eigen::AngleAxisd(q(L.joint), L.axis).toRotationMatrix();
-    if (L.arm_joint >= 0) {
-      const double a = arm_q_(L.arm_joint);
-      if (arm_joints_[L.arm_joint].prismatic) T[l].translation() += T[l].linear() * (a * L.axis);
+    const HandJoint* J = L.joint >= 0 ? &joints_[L.joint] : L.arm_joint >= 0 ? &arm_joints_[L.arm_joint] : nullptr;
+    if (J) {
+      const double a = L.joint >= 0 ? q(L.joint) : arm_q_(L.arm_joint);
+      if (J->prismatic) T[l].translation() += T[l].linear() * (a * L.axis);
       else T[l].linear() = T[l].linear() * Eigen::AngleAxisd(a, L.axis).toRotationMatrix();
     }
   }
@@ -364,7 +361,7 @@ Eigen::Matrix3Xd HandModel::point_jacobian(const Eigen::Ref<const Eigen::VectorX
   for (int j : chain_[link]) {
     const int l = joints_[j].link;
     const Eigen::Vector3d z = T[l].linear() * links_[l].axis;
-    Jp.col(j) = z.cross(p - T[l].translation());
+    Jp.col(j) = joints_[j].prismatic ? z : Eigen::Vector3d(z.cross(p - T[l].translation()));
   }
   return Jp;
 }
@@ -372,7 +369,8 @@ Eigen::Matrix3Xd HandModel::point_jacobian(const Eigen::Ref<const Eigen::VectorX
 Eigen::Matrix3Xd HandModel::angular_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, int link) const {
   const auto T = link_poses(q);
   Eigen::Matrix3Xd Jw = Eigen::Matrix3Xd::Zero(3, n_joints());
-  for (int j : chain_.at(link)) Jw.col(j) = T[joints_[j].link].linear() * links_[joints_[j].link].axis;
+  for (int j : chain_.at(link))
+    if (!joints_[j].prismatic) Jw.col(j) = T[joints_[j].link].linear() * links_[joints_[j].link].axis;
   return Jw;
 }
 
@@ -401,10 +399,11 @@ Eigen::MatrixXd HandModel::hand_jacobian(const Eigen::Ref<const Eigen::VectorXd>
     for (int j : chain_[tip]) {
       const int jl = joints_[j].link;
       const Eigen::Vector3d z = T[jl].linear() * links_[jl].axis;
-      const Eigen::Vector3d v = z.cross(c.point - T[jl].translation());  // finger point at the contact
+      const bool slide = joints_[j].prismatic;
+      const Eigen::Vector3d v = slide ? z : Eigen::Vector3d(z.cross(c.point - T[jl].translation()));  // finger point at the contact
       const Eigen::Vector3d local = R.transpose() * v;
       J.block(row, j, std::min(rows, 3), 1) = local.head(std::min(rows, 3));
-      if (rows == 4) J(row + 3, j) = R.col(0).dot(z);
+      if (rows == 4) J(row + 3, j) = slide ? 0.0 : R.col(0).dot(z);
     }
     row += rows;
   }

@@ -102,7 +102,8 @@ double inertia_beyond(const HandModel& hand, const std::vector<Eigen::Isometry3d
 Eigen::VectorXd effective_joint_inertia(const HandModel& hand, const Eigen::VectorXd& q) {
   const auto T = hand.link_poses(q);
   Eigen::VectorXd I(hand.n_joints());
-  for (int j = 0; j < hand.n_joints(); ++j) I(j) = inertia_beyond(hand, T, hand.joints()[j].link, false);
+  for (int j = 0; j < hand.n_joints(); ++j)
+    I(j) = inertia_beyond(hand, T, hand.joints()[j].link, hand.joints()[j].prismatic);
   return I;
 }
 
@@ -176,11 +177,12 @@ void World::build() {
     const btQuaternion rot_parent_to_this = bt(Eigen::Matrix3d(L.origin.linear().transpose()));
     const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(L.origin.translation() - P.com));
     const btVector3 pivot_to_com = bt(L.com);
-    const bool prismatic = L.arm_joint >= 0 && hand_.arm_joints()[L.arm_joint].prismatic;
+    const bool prismatic = (L.arm_joint >= 0 && hand_.arm_joints()[L.arm_joint].prismatic) ||
+                           (L.joint >= 0 && hand_.joints()[L.joint].prismatic);
     if (prismatic) {
       mb.setupPrismatic(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
                         parent_com_to_pivot, pivot_to_com, true);
-      arm_link_[L.arm_joint] = l - 1;
+      (L.joint >= 0 ? joint_link_[L.joint] : arm_link_[L.arm_joint]) = l - 1;
     } else if (L.joint >= 0 || L.arm_joint >= 0) {
       mb.setupRevolute(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
                        parent_com_to_pivot, pivot_to_com, true);

@@ -172,7 +172,7 @@ TEST(HandModel, MalformedUrdfsAreClearErrors) {
     return std::string("no error");
   };
   EXPECT_NO_THROW(HandModel::from_urdf_string(tiny()));
-  EXPECT_NE(message(tiny("prismatic")).find("must be revolute"), std::string::npos);
+  EXPECT_NE(message(tiny("floating")).find("must be revolute"), std::string::npos);
   EXPECT_NE(message(tiny("revolute", "", false)).find("no fingertip"), std::string::npos);
   // A joint naming a link that does not exist.
   EXPECT_NE(message(tiny("revolute", R"(<joint name="j3" type="fixed"><parent link="a"/><child link="ghost"/></joint>)"))

@@ -125,7 +125,7 @@ TINY = """<robot name="tiny">
     (lambda s: s.replace('<link name="a"/>', ""), "a"),  # a joint names a missing link
     (lambda s: s.replace("</robot>", '<joint name="j3" type="fixed"><parent link="palm"/>'
                          '<child link="f_tip"/></joint></robot>'), "twice"),  # a loop
-    (lambda s: s.replace('name="j2" type="revolute"', 'name="j2" type="prismatic"'), "must be revolute"),
+    (lambda s: s.replace('name="j2" type="revolute"', 'name="j2" type="floating"'), "must be revolute"),
     (lambda s: s.replace('<collision><geometry><sphere radius="0.01"/></geometry></collision>', ""), "no fingertip"),
     (lambda s: s[: len(s) // 2], "malformed URDF"),  # truncated
     (lambda s: s.replace('<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>\n  <joint name="j2"',

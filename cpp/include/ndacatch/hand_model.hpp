@@ -47,7 +47,7 @@ struct HandJoint {
   int link = -1;    // child link index
   int finger = -1;
   double lower = 0, upper = 0, velocity = 0, effort = 0;  // rad or m; rad/s or m/s; N m or N
-  bool prismatic = false;  // arm joints only; finger joints are revolute
+  bool prismatic = false;  // a sliding joint (m, N) rather than a revolute one
 };
 
 struct Finger {
