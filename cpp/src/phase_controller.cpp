@@ -72,7 +72,10 @@ Eigen::Vector2d PhaseController::place_arm(const Eigen::Vector2d& yz) {
   Eigen::Vector2d rel = yz;
   for (int i = 0; i < 2; ++i) {
     // Arm coordinates are displacements from home along the stage's axis.
-    const double q = std::clamp(arm_home_(k[i]) + arm_sign_(i) * want[i], L(k[i], 0), L(k[i], 1));
+    // Software limits 2 mm inside the URDF's (hard) ones, as on a real stage:
+    // a ball's impact at full travel must not push the stage past its stop.
+    const double soft = 0.002;
+    const double q = std::clamp(arm_home_(k[i]) + arm_sign_(i) * want[i], L(k[i], 0) + soft, L(k[i], 1) - soft);
     arm_targets_(k[i]) = q;
     rel(i) -= arm_sign_(i) * (q - arm_home_(k[i]));
   }

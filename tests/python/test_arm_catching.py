@@ -1,0 +1,67 @@
+"""Issue 7: catching with the hand on the arm (mode "arm"), the arm within its limits in every
+trial, and a ball beyond the arm's reach named "out_of_reach" before the catch."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import ndacatch as nc
+from ndacatch import _core
+from ndacatch.catching import SCENARIO_DIR
+
+SWEEP = (SCENARIO_DIR / "sweep.toml").read_text()
+
+
+def _scenario(mode="arm", extra=""):
+    text = SWEEP.replace('mode = "arm"', f'mode = "{mode}"', 1)
+    return _core._load_scenario_string(extra + text)
+
+
+def _far_seeds(sc, lo, n):
+    """Seeds whose drawn sideways velocity puts the ball > lo m off the plane (about 0.21 s
+    from the bounce to line 3)."""
+    out = [s for s in range(400) if abs(_core.draw_perturbations(sc, s).lateral_velocity) * 0.21 > lo]
+    return out[:n]
+
+
+def test_arm_catches_where_the_fixed_hand_misses_within_its_limits():
+    arm, fixed = _scenario("arm"), _scenario("predictive")
+    seeds = _far_seeds(arm, 0.08, 4)
+    assert len(seeds) == 4
+    ah = nc.catching.scenario_hand(arm)
+    lim, vmax = ah.arm_joint_limits, ah.arm_velocity_limits
+    for seed in seeds:
+        r = nc.run_trial(arm, seed)
+        assert abs(r.lateral_deviation) > 0.07
+        assert r.outcome == "caught", (seed, r.outcome, r.detail)
+        assert nc.run_trial(fixed, seed, log=False).outcome != "caught"
+        # The stage went to the ball's side, and stayed within position and speed limits.
+        assert np.sign(r.arm_q[-1, 0]) == np.sign(r.lateral_deviation)
+        assert np.all(r.arm_q >= lim[:, 0]) and np.all(r.arm_q <= lim[:, 1])
+        assert r.arm_limit_excess == 0.0
+        assert r.arm_speed_ratio <= 1.02
+        assert np.max(np.abs(np.diff(r.arm_q, axis=0)) / 1e-3 / vmax) <= 1.02
+
+
+def test_ball_beyond_the_arms_reach_is_out_of_reach_before_the_catch(tmp_path):
+    # The same stage with 20 mm of travel.
+    urdf = nc.NDA_ARM_URDF.read_text().replace('lower="-0.15" upper="0.15"', 'lower="-0.02" upper="0.02"')
+    short = tmp_path / "short_arm.urdf"
+    short.write_text(urdf)
+    sc = _scenario("arm", f'arm_urdf = "{short}"\n')
+    seed = _far_seeds(sc, 0.12, 1)[0]
+    r = nc.run_trial(sc, seed)
+    assert r.outcome == "out_of_reach", (r.outcome, r.detail)
+    assert "mm from the nearest grasp" in r.detail and r.reach_error > sc.control["reach_tolerance"]
+    assert np.isnan(r.t_contact) and not np.isnan(r.t_line2)  # decided at line 2, no contact
+    assert r.duration == pytest.approx(r.t_line2, abs=2e-3)
+    assert np.all(np.abs(r.arm_q[:, 0]) <= 0.02)
+
+
+def test_arm_mode_needs_an_arm():
+    sc = _scenario("arm")
+    with pytest.raises(ValueError, match="needs a hand on an arm"):
+        _core._run_trial(sc, nc.Hand.nda(), nc.catching.scenario_plan(sc), 0)
+    with pytest.raises(ValueError, match="arm"):
+        _scenario("wings")
