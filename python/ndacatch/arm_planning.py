@@ -4,8 +4,8 @@
 joints q together: for each q_a tried, the catching-grasp planner of seed 000 (contact offsets
 maximising the hand's manipulability sigma, fingertip IK within the limits, no penetration)
 plans the grasp of the ball where it is; a compass search over q_a, within the arm's limits,
-keeps the q_a whose grasp has the largest sigma among those whose AHO system has the required
-properties. The result carries the HO and AHO analyses side by side (`grasp_report`), and the
+keeps the q_a whose grasp has the largest sigma (the hand's, or the AHO system's) among those
+whose AHO system has the required properties. The result carries the HO and AHO analyses side by side (`grasp_report`), and the
 same ball planned for the hand with the arm at home, which is what a fixed hand could do.
 
 Why sigma of the hand: after the catch the fingers manipulate the ball (seed 000); the arm
@@ -49,7 +49,14 @@ class ArmHandGrasp:
 
     @property
     def sigma(self) -> float:
+        """The fingers' sigma of the chosen grasp (seed 000's measure)."""
         return self.grasp.sigma if self.grasp is not None else math.nan
+
+    @property
+    def sigma_arm_hand(self) -> float:
+        """sigma of the AHO system (the measure with J_AHO) at the chosen grasp."""
+        m = self.report["arm_hand"]["manipulability"] if self.report else {"defined": False}
+        return m["sigma"] if m["defined"] else math.nan
 
 
 def _model(model) -> ContactModel:
@@ -114,12 +121,16 @@ def centering_arm_q(hand: Hand, ball_center, target_in_palm=NOMINAL_BALL_IN_PALM
 
 
 def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="hard_finger",
-                        require=("not_defective", "motion_controllable"), max_evaluations: int = 60,
-                        linear_step: float = 0.01, angular_step: float = 0.2, **planner) -> ArmHandGrasp:
+                        require=("not_defective", "motion_controllable"), objective: str = "hand",
+                        max_evaluations: int = 60, linear_step: float = 0.01, angular_step: float = 0.2,
+                        **planner) -> ArmHandGrasp:
     """Choose q_a and q together for catching a ball at `ball_center` (world, m).
 
     arm_hand: an ArmHand (default ArmHand.default()). model: the contact model. require: the
-    properties the AHO system must have (any of PROPERTIES). The search starts where the arm
+    properties the AHO system must have (any of PROPERTIES). objective: "hand" maximises the
+    fingers' sigma (seed 000's measure), "arm_hand" the AHO system's (the measure with J_AHO;
+    the one to use with soft fingers, where the hand alone is defective and its sigma 0). The
+    contact offsets are always the seed's sigma-optimal ones for the hand. The search starts where the arm
     brings the ball to the seed's catching point in the palm (0.07, 0, 0) and moves each arm
     coordinate by +-step (halved when nothing improves) while sigma grows, within the limits.
     Further keyword arguments go to plan_catch_grasps (offset_limit_deg, min_clearance, ...).
@@ -135,6 +146,8 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
     ball = np.asarray(ball_center, dtype=float)
     if ball.shape != (3,) or not np.all(np.isfinite(ball)):
         raise ValueError(f"ball_center must be 3 finite numbers, got shape {ball.shape}")
+    if objective not in ("hand", "arm_hand"):
+        raise ValueError(f"objective must be 'hand' or 'arm_hand', got {objective!r}")
     unknown = [p for p in require if p not in PROPERTIES]
     if unknown:
         raise ValueError(f"unknown properties {unknown}; choose from {PROPERTIES}")
@@ -156,7 +169,8 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
         missing = [p for p in require if not _has(rep, p)]
         if missing:
             return -math.inf, c, rep, "the AHO grasp lacks " + ", ".join(missing)
-        return c.sigma, c, rep, ""
+        m = rep[objective]["manipulability"]
+        return (m["sigma"] if m["defined"] else -math.inf), c, rep, ""
 
     try:
         home = np.clip(np.zeros(len(lim)), lim[:, 0], lim[:, 1])

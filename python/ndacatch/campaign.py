@@ -125,6 +125,37 @@ def wilson95(successes: int, n: int) -> tuple[float, float]:
     return (max(0.0, center - half), min(1.0, center + half))
 
 
+def reach95(records: list[dict], step: float = 0.01, rate: float = 0.95) -> float | None:
+    """The largest deviation D (a multiple of `step`, m) such that at least `rate` of the throws
+    that crossed line 3 within D of the plane were caught (None without deviations)."""
+    d = np.array([abs(r["lateral_deviation"]) for r in records if r.get("lateral_deviation") is not None])
+    c = np.array([r["outcome"] == "caught" for r in records if r.get("lateral_deviation") is not None])
+    if d.size == 0:
+        return None
+    best = 0.0
+    for D in np.arange(step, d.max() + step, step):
+        sel = d < D
+        if sel.any() and c[sel].mean() >= rate:
+            best = float(D)
+    return round(best, 6)
+
+
+def deviation_table(records: list[dict], step: float = 0.01) -> dict:
+    """Per mode, caught / trials in bins of |lateral deviation| (m): {mode: [(lo, caught, n)]}."""
+    out = {}
+    for m in sorted({r.get("mode", "paper") for r in records}):
+        recs = [r for r in records if r.get("mode", "paper") == m and r.get("lateral_deviation") is not None]
+        d = np.array([abs(r["lateral_deviation"]) for r in recs])
+        c = np.array([r["outcome"] == "caught" for r in recs])
+        rows = []
+        for lo in np.arange(0.0, (d.max() if d.size else 0.0) + 1e-12, step):
+            sel = (d >= lo) & (d < lo + step)
+            if sel.any():
+                rows.append((round(float(lo), 6), int(c[sel].sum()), int(sel.sum())))
+        out[m] = rows
+    return out
+
+
 def summarize(records: list[dict]) -> dict:
     """`trials`, `caught`, `success_rate`, `wilson95`, `outcomes`, per mode and overall, and the
     achieved-sigma distribution of the catches."""
@@ -137,6 +168,9 @@ def summarize(records: list[dict]) -> dict:
         if sig:
             q = np.percentile(sig, [5, 50, 95])
             out["sigma_achieved"] = {"median": float(q[1]), "p5": float(q[0]), "p95": float(q[2])}
+        within = reach95(recs)
+        if within is not None:
+            out["within_95_m"] = within  # caught >= 95 % of the throws this close to the plane
         return out
 
     s = block(records)
@@ -245,6 +279,8 @@ def format_summary(s: dict) -> str:
         lines.append(f"{name}: {b['caught']}/{b['trials']} caught = {100 * b['success_rate']:.1f} % "
                      f"(Wilson 95 %: {100 * lo:.1f} - {100 * hi:.1f} %)")
         lines.append("  outcomes: " + ", ".join(f"{k} {v}" for k, v in sorted(b["outcomes"].items())))
+        if b.get("within_95_m"):
+            lines.append(f"  >= 95 % caught of the throws within {1e3 * b['within_95_m']:.0f} mm of the plane")
         if "sigma_achieved" in b:
             sa = b["sigma_achieved"]
             lines.append(f"  sigma achieved: median {sa['median']:.4g} (p5 {sa['p5']:.4g}, p95 {sa['p95']:.4g})")

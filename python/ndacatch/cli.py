@@ -48,7 +48,7 @@ def _analyze_catch(args) -> int:
     from ndacatch.arm_planning import plan_arm_hand_grasp  # noqa: PLC0415
 
     try:
-        r = plan_arm_hand_grasp(ArmHand.default(), args.catch, model=args.model)
+        r = plan_arm_hand_grasp(ArmHand.default(), args.catch, model=args.model, objective=args.objective)
     except (ValueError, TypeError) as err:
         raise CliError(str(err)) from err
     x, y, z = r.ball_center
@@ -69,7 +69,8 @@ def _analyze_catch(args) -> int:
         print(f"arm + hand: no grasp found: {r.reason}")
         return 1
     arm = ", ".join(f"{n} {v:+.4f}" for n, v in zip(r.arm_joint_names, r.q_arm))
-    print(f"arm + hand: q_a = [{arm}] ({r.evaluations} plans tried), sigma {r.sigma:.4g}")
+    print(f"arm + hand: q_a = [{arm}] ({r.evaluations} plans tried), sigma {r.sigma:.4g} (hand), "
+          f"{r.sigma_arm_hand:.4g} (arm + hand)")
     print()
     print(format_report(r.report, "The planned grasp, HO (fingers only) and AHO (J_AHO = [J_HO J_a])"))
     return 0
@@ -198,6 +199,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "compare the HO and AHO properties (e.g. --catch 0.07 0.1 0 --model soft_finger)")
     p.add_argument("--model", default="hard_finger", choices=["frictionless", "hard_finger", "soft_finger"],
                    help="contact model for --catch (default hard_finger)")
+    p.add_argument("--objective", default="hand", choices=["hand", "arm_hand"],
+                   help="--catch maximises the hand's sigma or the AHO system's (default hand)")
     p.set_defaults(func=cmd_analyze)
 
     p = sub.add_parser("catch", help="one throw of a catching scenario, with its pictures")

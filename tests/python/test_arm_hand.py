@@ -148,3 +148,21 @@ def test_cli_analyze_catch_compares_ho_and_aho():
     text = subprocess.run([sys.executable, "-m", "ndacatch", "analyze", "--catch", "0.07", "0.0", "0.0"],
                           capture_output=True, text=True, check=True).stdout
     assert "HO (hand)" in text and "AHO (arm + hand)" in text and "arm_y" in text
+
+
+def test_aho_objective_finds_arm_coordinates_that_raise_the_aho_measure():
+    """With soft fingers the hand's own sigma is 0 (defective); maximising the AHO measure over
+    the arm's coordinates finds a configuration far better than simply centring the ball."""
+    from ndacatch.arm_planning import centering_arm_q
+
+    ah = nc.ArmHand.default()
+    ball = (0.07, 0.1, 0.0)
+    r = plan_arm_hand_grasp(ah, ball, model="soft_finger", objective="arm_hand")
+    assert r.feasible and r.sigma == 0.0
+    ah.arm_q = centering_arm_q(ah, ball)
+    start = nc.plan_catch_grasps(ah, x_c=0.07, y_c=0.1, z_c=[0.0], model="soft_finger").candidates[0]
+    sigma_start = analyze_planned_grasp(ah, start, SOFT)["arm_hand"]["manipulability"]["sigma"]
+    assert r.sigma_arm_hand > 10 * sigma_start
+    assert np.all(r.q_arm >= ah.arm_joint_limits[:, 0]) and np.all(r.q_arm <= ah.arm_joint_limits[:, 1])
+    with pytest.raises(ValueError, match="objective"):
+        plan_arm_hand_grasp(ah, ball, objective="speed")

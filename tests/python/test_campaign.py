@@ -100,3 +100,15 @@ def test_a_killed_worker_does_not_lose_or_repeat_a_trial(tmp_path, monkeypatch):
     assert marker.exists()  # the worker running trial 4 was SIGKILLed mid-campaign
     trials = sorted(r["trial"] for r in campaign.read_records(tmp_path / "w"))
     assert trials == list(range(10)) and s["trials"] == 10
+
+
+def test_reach95_and_deviation_table_on_known_records():
+    from ndacatch.campaign import deviation_table, reach95
+
+    recs = ([{"lateral_deviation": 0.005, "outcome": "caught"}] * 10 + [{"lateral_deviation": -0.015,
+            "outcome": "caught"}] * 10 + [{"lateral_deviation": 0.025, "outcome": "caught"}] * 5
+            + [{"lateral_deviation": 0.025, "outcome": "missed"}] * 5)
+    # Within 20 mm: 20/20; within 30 mm: 25/30 = 83 %.
+    assert reach95(recs) == pytest.approx(0.02)
+    assert deviation_table(recs)["paper"] == [(0.0, 10, 10), (0.01, 10, 10), (0.02, 5, 10)]
+    assert reach95([{"lateral_deviation": None, "outcome": "caught"}]) is None
