@@ -264,17 +264,6 @@ int HandModel::finger_index(const std::string& name) const {
 }
 
 
-Eigen::VectorXd HandModel::velocity_limits() const {
-  Eigen::VectorXd v(n_joints());
-  for (int i = 0; i < n_joints(); ++i) v(i) = joints_[i].velocity;
-  return v;
-}
-
-Eigen::VectorXd HandModel::effort_limits() const {
-  Eigen::VectorXd v(n_joints());
-  for (int i = 0; i < n_joints(); ++i) v(i) = joints_[i].effort;
-  return v;
-}
 
 double HandModel::total_mass() const {
   double m = 0;
@@ -288,21 +277,19 @@ Eigen::MatrixX2d limits_of(const std::vector<HandJoint>& joints) {
   for (std::size_t i = 0; i < joints.size(); ++i) L.row(i) << joints[i].lower, joints[i].upper;
   return L;
 }
+
+Eigen::VectorXd field_of(const std::vector<HandJoint>& joints, double HandJoint::*field) {
+  Eigen::VectorXd v(joints.size());
+  for (std::size_t i = 0; i < joints.size(); ++i) v(i) = joints[i].*field;
+  return v;
+}
 }  // namespace
 
+Eigen::VectorXd HandModel::velocity_limits() const { return field_of(joints_, &HandJoint::velocity); }
+Eigen::VectorXd HandModel::effort_limits() const { return field_of(joints_, &HandJoint::effort); }
 Eigen::MatrixX2d HandModel::arm_joint_limits() const { return limits_of(arm_joints_); }
-
-Eigen::VectorXd HandModel::arm_velocity_limits() const {
-  Eigen::VectorXd v(n_arm_joints());
-  for (int i = 0; i < n_arm_joints(); ++i) v(i) = arm_joints_[i].velocity;
-  return v;
-}
-
-Eigen::VectorXd HandModel::arm_effort_limits() const {
-  Eigen::VectorXd v(n_arm_joints());
-  for (int i = 0; i < n_arm_joints(); ++i) v(i) = arm_joints_[i].effort;
-  return v;
-}
+Eigen::VectorXd HandModel::arm_velocity_limits() const { return field_of(arm_joints_, &HandJoint::velocity); }
+Eigen::VectorXd HandModel::arm_effort_limits() const { return field_of(arm_joints_, &HandJoint::effort); }
 
 Eigen::MatrixX2d HandModel::joint_limits() const { return limits_of(joints_); }
 

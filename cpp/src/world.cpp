@@ -382,31 +382,22 @@ Eigen::Vector3d World::ball_position() const { return eig(bt_->ball->getWorldTra
 Eigen::Vector3d World::ball_velocity() const { return eig(bt_->ball->getLinearVelocity()); }
 Eigen::Vector3d World::ball_spin() const { return eig(bt_->ball->getAngularVelocity()); }
 
-Eigen::VectorXd World::q() const {
-  Eigen::VectorXd q(hand_.n_joints());
-  for (int j = 0; j < hand_.n_joints(); ++j) q(j) = bt_->hand->getJointPos(joint_link_[j]);
-  return q;
+namespace {
+// Positions (or velocities) of the Bullet links that carry the given joints.
+Eigen::VectorXd joint_state(const btMultiBody& mb, const std::vector<int>& links, bool velocity) {
+  Eigen::VectorXd v(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) v(i) = velocity ? mb.getJointVel(links[i]) : mb.getJointPos(links[i]);
+  return v;
 }
+}  // namespace
 
-Eigen::VectorXd World::qd() const {
-  Eigen::VectorXd qd(hand_.n_joints());
-  for (int j = 0; j < hand_.n_joints(); ++j) qd(j) = bt_->hand->getJointVel(joint_link_[j]);
-  return qd;
-}
+Eigen::VectorXd World::q() const { return joint_state(*bt_->hand, joint_link_, false); }
+Eigen::VectorXd World::qd() const { return joint_state(*bt_->hand, joint_link_, true); }
 
 void World::set_joint_targets(const Eigen::VectorXd& q) { reference_.set_target(q); }
 
-Eigen::VectorXd World::arm_q() const {
-  Eigen::VectorXd q(hand_.n_arm_joints());
-  for (int k = 0; k < hand_.n_arm_joints(); ++k) q(k) = bt_->hand->getJointPos(arm_link_[k]);
-  return q;
-}
-
-Eigen::VectorXd World::arm_qd() const {
-  Eigen::VectorXd qd(hand_.n_arm_joints());
-  for (int k = 0; k < hand_.n_arm_joints(); ++k) qd(k) = bt_->hand->getJointVel(arm_link_[k]);
-  return qd;
-}
+Eigen::VectorXd World::arm_q() const { return joint_state(*bt_->hand, arm_link_, false); }
+Eigen::VectorXd World::arm_qd() const { return joint_state(*bt_->hand, arm_link_, true); }
 
 void World::set_arm_targets(const Eigen::VectorXd& q_a) { arm_reference_.set_target(q_a); }
 
