@@ -23,7 +23,8 @@ WorldOptions options_from_kwargs(const HandModel& hand, const py::kwargs& kw) {
                                 "ball_rolling_friction", "ball_spinning_friction", "table_top_z",
                                 "table_restitution", "table_friction", "release_position", "release_velocity",
                                 "release_spin", "dt", "gravity", "q_initial", "servo_bandwidth_hz", "servo_damping_ratio",
-                                "joint1_acceleration", "flexion_acceleration"};
+                                "joint1_acceleration", "flexion_acceleration", "arm_q_initial",
+                                "arm_linear_acceleration", "arm_angular_acceleration"};
   for (const auto& item : kw) {
     const std::string k = py::str(item.first);
     if (std::find_if(std::begin(known), std::end(known), [&](const char* s) { return k == s; }) == std::end(known))
@@ -47,7 +48,10 @@ WorldOptions options_from_kwargs(const HandModel& hand, const py::kwargs& kw) {
   num("servo_damping_ratio", o.servo.damping_ratio);
   num("joint1_acceleration", o.servo.joint1_acceleration);
   num("flexion_acceleration", o.servo.flexion_acceleration);
+  num("arm_linear_acceleration", o.servo.arm_linear_acceleration);
+  num("arm_angular_acceleration", o.servo.arm_angular_acceleration);
   if (kw.contains("q_initial")) o.q_initial = py_convert::vector(kw["q_initial"], "q_initial", hand.n_joints());
+  if (kw.contains("arm_q_initial")) o.arm_q_initial = py_convert::vector(kw["arm_q_initial"], "arm_q_initial", hand.n_arm_joints());
   return o;
 }
 
@@ -118,6 +122,19 @@ void init_world(py::module_& m) {
           "set_hand_state",
           [](World& w, const py::handle& q) { w.set_hand_state(py_convert::vector(q, "q", w.hand().n_joints())); },
           py::arg("q"), "Teleport the hand to q, at rest.")
+      .def_property_readonly("arm_q", &World::arm_q, "Arm joint positions (m or rad; empty for a hand alone).")
+      .def_property_readonly("arm_qd", &World::arm_qd, "Arm joint velocities (m/s or rad/s).")
+      .def_property_readonly("arm_targets", [](const World& w) { return w.arm_reference().target(); })
+      .def(
+          "set_arm_targets",
+          [](World& w, const py::handle& q) {
+            w.set_arm_targets(py_convert::vector(q, "arm_q", w.hand().n_arm_joints()));
+          },
+          py::arg("arm_q"), "Arm targets, reached within the velocity and acceleration limits (clamped to the range).")
+      .def(
+          "set_arm_state",
+          [](World& w, const py::handle& q) { w.set_arm_state(py_convert::vector(q, "arm_q", w.hand().n_arm_joints())); },
+          py::arg("arm_q"), "Teleport the arm to arm_q, at rest (ValueError outside the limits).")
       .def("contacts", &World::contacts, "Every contact of the ball now.")
       .def_property_readonly("hand", &World::hand, py::return_value_policy::reference_internal);
 }

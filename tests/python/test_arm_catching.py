@@ -65,3 +65,19 @@ def test_arm_mode_needs_an_arm():
         _core._run_trial(sc, nc.Hand.nda(), nc.catching.scenario_plan(sc), 0)
     with pytest.raises(ValueError, match="arm"):
         _scenario("wings")
+
+
+def test_world_carries_the_hand_with_the_arm():
+    ah = nc.ArmHand.default()
+    w = nc.World(ah, release_position=(1.0, 0.0, 0.2))
+    q = w.q.copy()
+    tip0 = w.hand.fingertip_center(q, 0)
+    w.set_arm_targets([0.08, -0.03, 0.0])
+    w.step(300)
+    np.testing.assert_allclose(w.arm_q, [0.08, -0.03, 0.0], atol=1e-3)
+    # The world's own model follows the simulated arm: the fingertip moved with the palm.
+    np.testing.assert_allclose(w.hand.fingertip_center(w.q, 0) - tip0, [0, 0.08, -0.03], atol=2e-3)
+    with pytest.raises(ValueError, match="arm_q"):
+        w.set_arm_targets([0.0, 0.0])
+    with pytest.raises(ValueError, match="outside its limits"):
+        w.set_arm_state([0.0, 0.5, 0.0])
