@@ -114,6 +114,11 @@ def trial_summary(result, scenario=None) -> dict:
         d["reach_error"] = _num(result.reach_error)
         d["arm_limit_excess"] = float(result.arm_limit_excess)
         d["arm_speed_ratio"] = float(result.arm_speed_ratio)
+        if result.arm_q.shape[0]:
+            d["arm_q_final"] = [float(v) for v in result.arm_q[-1]]
+            if scenario is not None:
+                hand = scenario_hand(scenario)
+                d["arm_joints"] = [list(p) for p in zip(hand.arm_joint_names, hand.arm_joint_types)]
     if scenario is not None:
         plan = scenario_plan(scenario)
         if result.candidate >= 0:
@@ -146,4 +151,10 @@ def format_summary(d: dict) -> str:
             "-" if d["sigma_achieved"] is None else f"{d['sigma_achieved']:.4g}",
             "" if ratio is None else f" ({ratio * 100:.0f} %)"),
     ]
+    if "arm_q_final" in d:
+        joints = d.get("arm_joints") or [(f"arm joint {k}", "?") for k in range(len(d["arm_q_final"]))]
+        pos = ", ".join(f"{n} {v * 1e3:+.1f} mm" if kind == "prismatic" else f"{n} {np.degrees(v):+.1f} deg"
+                        for (n, kind), v in zip(joints, d["arm_q_final"]))
+        lines.append(f"arm at the end: {pos}; limit excess {d['arm_limit_excess']:.1g}, peak speed "
+                     f"{100 * d['arm_speed_ratio']:.0f} % of its limit")
     return "\n".join(lines)

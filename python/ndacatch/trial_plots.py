@@ -47,8 +47,19 @@ def plot_joints(result, hand, path) -> None:
     """Fig. 12: the joint angles of each finger with their targets."""
     plt = _pyplot()
     t = result.t
-    fig, ax = plt.subplots(3, 1, figsize=(7, 7), dpi=110, sharex=True)
+    arm = result.arm_q.shape[1] > 0
+    fig, ax = plt.subplots(3 + arm, 1, figsize=(7, 7 + 2 * arm), dpi=110, sharex=True)
     styles = ("-", "-.", ":")
+    if arm:  # the stage: mm for prismatic joints, degrees for the roll
+        a = ax[3]
+        for k, (name, kind) in enumerate(zip(hand.arm_joint_names, hand.arm_joint_types)):
+            scale, unit = (1e3, "mm") if kind == "prismatic" else (np.degrees(1.0), "deg")
+            line, = a.plot(t, scale * result.arm_q[:, k], lw=1.3, label=f"{name} ({unit})")
+            a.plot(t, scale * result.arm_q_target[:, k], color=line.get_color(), lw=0.6, alpha=0.5)
+        a.set_ylabel("arm")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7, loc="upper left", ncol=3)
+        _event_lines(a, result)
     for f, joints in enumerate(hand.finger_joints):
         for k, j in enumerate(joints):
             line, = ax[f].plot(t, np.degrees(result.q[:, j]), styles[k], lw=1.3, label=f"joint {k + 1}")
@@ -58,14 +69,23 @@ def plot_joints(result, hand, path) -> None:
         ax[f].legend(fontsize=7, loc="upper left", ncol=3)
         _event_lines(ax[f], result)
     ax[-1].set_xlabel("time (s)   (thin lines: targets)")
-    fig.suptitle("Joint angles (seed 000, Fig. 12)", fontsize=10)
+    fig.suptitle("Joint angles (seed 000, Fig. 12)" + (" and the arm" if arm else ""), fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
 
 
 def _frame(scenario, hand, result, i, camera, noise_std=0.0, seed=0, presentation=False):
-    scene = _core.scene_at(scenario, hand, result.q[i], result.ball_true[i], presentation)
+    if result.arm_q.shape[1] == 0:
+        scene = _core.scene_at(scenario, hand, result.q[i], result.ball_true[i], presentation)
+    else:  # the hand where the arm had carried it at tick i
+        keep = hand.arm_q.copy()
+        lim = hand.arm_joint_limits
+        hand.arm_q = np.clip(result.arm_q[i], lim[:, 0], lim[:, 1])
+        try:
+            scene = _core.scene_at(scenario, hand, result.q[i], result.ball_true[i], presentation)
+        finally:
+            hand.arm_q = keep
     return _core.render(camera, scene, noise_std=noise_std, seed=seed)
 
 

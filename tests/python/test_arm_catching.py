@@ -81,3 +81,17 @@ def test_world_carries_the_hand_with_the_arm():
         w.set_arm_targets([0.0, 0.0])
     with pytest.raises(ValueError, match="outside its limits"):
         w.set_arm_state([0.0, 0.5, 0.0])
+
+
+def test_cli_catch_in_arm_mode_reports_the_arm(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "ndacatch", "catch", "--scenario", str(SCENARIO_DIR / "arm.toml"),
+                          "--seed", "21", "--out", str(tmp_path), "--no-plots"],
+                         capture_output=True, text=True, check=True).stdout
+    assert "arm at the end: arm_y" in out
+    d = json.loads((tmp_path / "trial.json").read_text())
+    assert d["outcome"] == "caught" and d["arm_limit_excess"] == 0.0
+    assert abs(d["arm_q_final"][0] - d["catch_point"][1]) < 0.02  # the stage went where the ball was
