@@ -45,6 +45,7 @@ from ndacatch._core import (
 from ndacatch import examples
 from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF
 from ndacatch.planning import Candidate, Plan, plan_catch_grasps
+from ndacatch.arm_planning import ArmHandGrasp, plan_arm_hand_grasp
 from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
 
 
@@ -95,6 +96,8 @@ __all__ = [
     "GraspAnalysis",
     "Hand",
     "ArmHand",
+    "ArmHandGrasp",
+    "plan_arm_hand_grasp",
     "compose_urdf",
     "Manipulability",
     "NDA_HAND_URDF",

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import ndacatch as nc
-from ndacatch.arm_planning import analyze_planned_grasp, plan_arm_hand_grasp
+from ndacatch.arm_planning import analyze_planned_grasp
 
 S = np.sqrt(0.5)
 HARD, SOFT, FRICTIONLESS = nc.ContactModel.HARD_FINGER, nc.ContactModel.SOFT_FINGER, nc.ContactModel.FRICTIONLESS
@@ -117,7 +117,7 @@ def test_an_arm_cannot_add_controllable_internal_forces():
 
 
 def test_plan_arm_hand_grasp_reaches_where_the_fixed_hand_cannot():
-    r = plan_arm_hand_grasp(nc.ArmHand.default(), (0.07, 0.10, 0.03))
+    r = nc.plan_arm_hand_grasp(nc.ArmHand.default(), (0.07, 0.10, 0.03))
     assert not r.fixed_hand.feasible and r.feasible
     np.testing.assert_allclose(r.q_arm[:2], [0.10, 0.03], atol=0.01)  # the stages carry the hand there
     assert r.report["arm_hand"]["motion_controllable"] and not r.report["arm_hand"]["defective"]
@@ -128,11 +128,11 @@ def test_plan_arm_hand_grasp_reaches_where_the_fixed_hand_cannot():
 
 def test_plan_arm_hand_grasp_bad_input():
     with pytest.raises(ValueError, match="no arm joints"):
-        plan_arm_hand_grasp(nc.Hand.nda())
+        nc.plan_arm_hand_grasp(nc.Hand.nda())
     with pytest.raises(ValueError, match="ball_center"):
-        plan_arm_hand_grasp(None, (0.07, np.nan, 0))
+        nc.plan_arm_hand_grasp(None, (0.07, np.nan, 0))
     with pytest.raises(ValueError, match="unknown properties"):
-        plan_arm_hand_grasp(None, require=("graceful",))
+        nc.plan_arm_hand_grasp(None, require=("graceful",))
     with pytest.raises(ValueError, match="no arm"):
         nc.ArmHand.from_urdf(str(nc.NDA_HAND_URDF))
     with pytest.raises(ValueError, match="outside its limits"):
@@ -157,7 +157,7 @@ def test_aho_objective_finds_arm_coordinates_that_raise_the_aho_measure():
 
     ah = nc.ArmHand.default()
     ball = (0.07, 0.1, 0.0)
-    r = plan_arm_hand_grasp(ah, ball, model="soft_finger", objective="arm_hand")
+    r = nc.plan_arm_hand_grasp(ah, ball, model="soft_finger", objective="arm_hand")
     assert r.feasible and r.sigma == 0.0
     ah.arm_q = centering_arm_q(ah, ball)
     start = nc.plan_catch_grasps(ah, x_c=0.07, y_c=0.1, z_c=[0.0], model="soft_finger").candidates[0]
@@ -165,4 +165,4 @@ def test_aho_objective_finds_arm_coordinates_that_raise_the_aho_measure():
     assert r.sigma_arm_hand > 10 * sigma_start
     assert np.all(r.q_arm >= ah.arm_joint_limits[:, 0]) and np.all(r.q_arm <= ah.arm_joint_limits[:, 1])
     with pytest.raises(ValueError, match="objective"):
-        plan_arm_hand_grasp(ah, ball, objective="speed")
+        nc.plan_arm_hand_grasp(ah, ball, objective="speed")
