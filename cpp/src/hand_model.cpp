@@ -26,7 +26,56 @@ class CollectErrors : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// TinyXML (under urdfdom) parses elements recursively: a few hundred
+// thousand nested tags overflow the stack. A URDF nests about six deep, so
+// deeper input is rejected before it reaches the parser, as is any DOCTYPE
+// (entity declarations: URDF has no use for them, and they are the stuff of
+// "billion laughs" documents).
+constexpr int kMaxXmlDepth = 100;
+
+void check_xml_shape(const std::string& xml) {
+  int depth = 0;
+  const auto skip_to = [&](std::size_t from, const char* end) {
+    const std::size_t e = xml.find(end, from);
+    return e == std::string::npos ? xml.size() : e + std::char_traits<char>::length(end);
+  };
+  for (std::size_t i = xml.find('<'); i < xml.size(); i = xml.find('<', i)) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skip_to(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skip_to(i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0) {
+      throw std::invalid_argument("malformed URDF: DOCTYPE and entity declarations are not supported");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      --depth;
+      i = skip_to(i + 2, ">");
+    } else {
+      // An opening tag: find its end outside quoted attribute values.
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < xml.size(); ++j) {
+        const char c = xml[j];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      if (j >= xml.size()) return;  // unterminated: the parser reports it
+      if (xml[j - 1] != '/' && ++depth > kMaxXmlDepth)
+        throw std::invalid_argument("malformed URDF: elements nested more than " + std::to_string(kMaxXmlDepth) +
+                                    " deep");
+      i = j + 1;
+    }
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_reporting_errors(const std::string& xml) {
+  check_xml_shape(xml);
   static std::mutex mutex;  // console_bridge's handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   CollectErrors errors;

@@ -162,6 +162,34 @@ TEST(FingertipIk, UnreachableIsAClearFailure) {
   EXPECT_THROW(fingertip_ik(h, 0, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::UnitX(), q0), std::invalid_argument);
 }
 
+TEST(HandModel, DeepOrEntityLadenXmlIsRejectedBeforeParsing) {
+  // 200000 nested tags overflowed TinyXML's recursive parser (a segfault).
+  std::string deep = "<robot name='x'>";
+  for (int i = 0; i < 200000; ++i) deep += "<a x='/>'>";
+  EXPECT_THROW(
+      {
+        try {
+          HandModel::from_urdf_string(deep);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+  const std::string bomb = "<?xml version='1.0'?><!DOCTYPE r [<!ENTITY a 'aaaaaaaaaa'>"
+                           "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'>]><robot name='&b;'/>";
+  try {
+    HandModel::from_urdf_string(bomb);
+    ADD_FAILURE() << "a DOCTYPE was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("DOCTYPE"), std::string::npos) << e.what();
+  }
+  // Comments, processing instructions, quoted '>' and self-closing tags do not count as depth.
+  std::string ok = "<?xml version='1.0'?><!-- <<<< -->" + tiny();
+  for (int i = 0; i < 500; ++i) ok.insert(ok.find("<link name=\"a\"/>"), "<!-- c --><b x='>'/>");
+  EXPECT_NO_THROW(HandModel::from_urdf_string(ok));
+}
+
 TEST(HandModel, MalformedUrdfsAreClearErrors) {
   auto message = [](const std::string& xml) {
     try {
