@@ -90,6 +90,9 @@ urdf::ModelInterfaceSharedPtr parse_reporting_errors(const std::string& xml) {
   if (!model)
     throw std::invalid_argument("malformed URDF: " +
                                 (errors.text_.empty() ? std::string("urdfdom could not parse it") : errors.text_));
+  // urdfdom logs some errors and carries on with a default in place of the
+  // bad value (a mass of "abc" became 0): an error is an error.
+  if (!errors.text_.empty()) throw std::invalid_argument("malformed URDF: " + errors.text_);
   return model;
 }
 

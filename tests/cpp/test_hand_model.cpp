@@ -210,6 +210,12 @@ TEST(HandModel, MalformedUrdfsAreClearErrors) {
   EXPECT_NE(message(tiny("revolute", R"(<joint name="j3" type="fixed"><parent link="palm"/><child link="f_tip"/></joint>)"))
                 .find("twice"),
             std::string::npos);
+  // urdfdom logs a bad number and carries on with 0 in its place: the loader must not.
+  std::string bad_mass = tiny();
+  bad_mass.replace(bad_mass.find(R"(<link name="palm"/>)"), 19,
+                   R"(<link name="palm"><inertial><mass value="abc"/>)"
+                   R"(<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)");
+  EXPECT_NE(message(bad_mass).find("mass [abc] is not a float"), std::string::npos) << message(bad_mass);
   EXPECT_NE(message("<robot name='x'><link name='a'/>").find("malformed URDF"), std::string::npos);
   EXPECT_NE(message("not xml at all").find("malformed URDF"), std::string::npos);
   EXPECT_THROW(HandModel::from_urdf_file("/nonexistent.urdf"), std::invalid_argument);
