@@ -217,6 +217,16 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
       stack.push_back({*c, index});
   }
 
+  // A loop that does not pass through the root leaves its links unreachable
+  // from it; urdfdom accepts that, the walk above would silently drop them.
+  if (seen.size() != model->links_.size()) {
+    std::string lost;
+    for (const auto& [name, link] : model->links_)
+      if (!seen.count(name)) lost += (lost.empty() ? "'" : ", '") + name + "'";
+    throw std::invalid_argument("malformed URDF: link(s) " + lost +
+                                " not connected to the root link (a kinematic loop?)");
+  }
+
   // Fingers: the leaves, in order of name; the tip must carry a sphere.
   std::vector<int> leaves;
   for (int i = 0; i < static_cast<int>(hand.links_.size()); ++i)

@@ -216,6 +216,11 @@ TEST(HandModel, MalformedUrdfsAreClearErrors) {
                    R"(<link name="palm"><inertial><mass value="abc"/>)"
                    R"(<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)");
   EXPECT_NE(message(bad_mass).find("mass [abc] is not a float"), std::string::npos) << message(bad_mass);
+  // A loop away from the root: j1 hangs link a below f_tip, its own descendant. urdfdom builds
+  // that, and the walk from the root used to drop a and f_tip silently.
+  std::string detached = tiny("revolute", R"(<link name="b"/><joint name="j0" type="fixed"><parent link="palm"/><child link="b"/></joint>)");
+  detached.replace(detached.find(R"(<parent link="palm"/><child link="a"/>)"), 21, R"(<parent link="f_tip"/>)");
+  EXPECT_NE(message(detached).find("not connected to the root"), std::string::npos) << message(detached);
   EXPECT_NE(message("<robot name='x'><link name='a'/>").find("malformed URDF"), std::string::npos);
   EXPECT_NE(message("not xml at all").find("malformed URDF"), std::string::npos);
   EXPECT_THROW(HandModel::from_urdf_file("/nonexistent.urdf"), std::invalid_argument);
