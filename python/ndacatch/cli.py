@@ -146,6 +146,24 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_bench(args) -> int:
+    for name in ("repeat", "max_trials", "sim_trials"):
+        if getattr(args, name) < 1:
+            raise CliError(f"--{name.replace('_', '-')} must be >= 1, got {getattr(args, name)}")
+    if args.out and Path(args.out).suffix != ".md":
+        raise CliError(f"--out: give a .md file (the JSON goes next to it), got {args.out}")
+    if args.suite == "grasp" and not args.out:  # the original `ndacatch bench`
+        from ndacatch import bench  # noqa: PLC0415
+
+        return bench.main(args)
+    from ndacatch import bench_compare  # noqa: PLC0415
+
+    try:
+        return bench_compare.main(args)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ndacatch", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -194,15 +212,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the plan as JSON instead of a table")
     p.set_defaults(func=cmd_plan)
 
-    p = sub.add_parser("bench", help="time the grasp math: C++, the Python binding and numpy/SciPy")
-    p.add_argument("--repeat", type=int, default=20000, help="calls per timing (default 20000)")
+    p = sub.add_parser("bench", help="benchmarks: the grasp math against numpy/SciPy (default), the simulation "
+                                      "against pybullet + OpenCV, campaign throughput, memory")
+    p.add_argument("--suite", choices=["grasp", "sim", "campaign", "memory", "all"], default="grasp",
+                   help="what to measure (default grasp; the pybullet side of sim needs the bench extra: "
+                        "pip install 'ndacatch[bench]')")
+    p.add_argument("--out", help="write the tables to this .md file and the figures to the .json next to it")
+    p.add_argument("--quick", action="store_true", help="a smoke run: campaigns up to 100 trials, one short "
+                                                        "pybullet trial, fewer grasp calls")
+    p.add_argument("--max-trials", type=int, default=10000,
+                   help="largest campaign of the 1e2, 1e3, 1e4 series (default 10000)")
+    p.add_argument("--sim-trials", type=int, default=3, help="throws timed on each side by the sim suite (default 3)")
+    p.add_argument("--repeat", type=int, default=20000, help="calls per grasp-math timing (default 20000)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    p.set_defaults(func=lambda a: __import__("ndacatch.bench", fromlist=["main"]).main(a))
+    p.set_defaults(func=cmd_bench)
     return parser
 
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # for reports that quote their command
     try:
         return args.func(args)
     except CliError as err:
