@@ -4,6 +4,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -96,6 +97,20 @@ urdf::ModelInterfaceSharedPtr parse_reporting_errors(const std::string& xml) {
   return model;
 }
 
+// Lengths beyond this are not a hand (and, squared in the kinematics, could
+// overflow to inf): origins and sizes must be finite and below it, in metres.
+constexpr double kMaxLength = 1e3;
+
+void check_length(double v, const std::string& what, bool positive) {
+  if (!std::isfinite(v) || std::abs(v) > kMaxLength || (positive && !(v > 0)))
+    throw std::invalid_argument("URDF " + what + " must be " + (positive ? "positive and " : "") + "at most " +
+                                std::to_string(static_cast<int>(kMaxLength)) + " m in size, got " + (std::ostringstream() << v).str());
+}
+
+void check_origin(const urdf::Pose& p, const std::string& what) {
+  for (double v : {p.position.x, p.position.y, p.position.z}) check_length(v, what + " origin", false);
+}
+
 Eigen::Isometry3d to_iso(const urdf::Pose& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
@@ -107,6 +122,7 @@ Eigen::Isometry3d to_iso(const urdf::Pose& p) {
 
 Primitive to_primitive(const urdf::Collision& c, const std::string& link) {
   Primitive p;
+  check_origin(c.origin, "link '" + link + "' collision");
   p.origin = to_iso(c.origin);
   if (!c.geometry) throw std::invalid_argument("malformed URDF: link '" + link + "' has a collision without geometry");
   switch (c.geometry->type) {
@@ -131,6 +147,11 @@ Primitive to_primitive(const urdf::Collision& c, const std::string& link) {
       throw std::invalid_argument("URDF link '" + link +
                                   "' has a mesh collision: only box, cylinder and sphere are supported");
   }
+  const std::string what = "link '" + link + "' collision size";
+  if (p.kind != Primitive::Kind::Box) check_length(p.radius, what, true);
+  if (p.kind == Primitive::Kind::Cylinder) check_length(p.length, what, true);
+  if (p.kind == Primitive::Kind::Box)
+    for (int k = 0; k < 3; ++k) check_length(p.size(k), what, true);
   return p;
 }
 
@@ -174,6 +195,13 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
     L.parent = it.parent;
     if (it.link->inertial) {
       const auto& in = *it.link->inertial;
+      if (!(std::isfinite(in.mass) && in.mass >= 0))
+        throw std::invalid_argument("URDF link '" + lname + "' has a negative mass (" + (std::ostringstream() << in.mass).str() + ")");
+      for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+        if (!std::isfinite(v)) throw std::invalid_argument("URDF link '" + lname + "' has a non-finite inertia");
+      if (in.ixx < 0 || in.iyy < 0 || in.izz < 0)
+        throw std::invalid_argument("URDF link '" + lname + "' has a negative moment of inertia");
+      check_origin(in.origin, "link '" + lname + "' inertial");
       L.mass = in.mass;
       const Eigen::Isometry3d o = to_iso(in.origin);
       L.com = o.translation();
@@ -183,6 +211,7 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
     }
     for (const auto& c : it.link->collision_array) L.collisions.push_back(to_primitive(*c, lname));
     if (const auto& j = it.link->parent_joint) {
+      check_origin(j->parent_to_joint_origin_transform, "joint '" + j->name + "'");
       L.origin = to_iso(j->parent_to_joint_origin_transform);
       if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
         L.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);

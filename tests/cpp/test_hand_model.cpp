@@ -221,6 +221,18 @@ TEST(HandModel, MalformedUrdfsAreClearErrors) {
   std::string detached = tiny("revolute", R"(<link name="b"/><joint name="j0" type="fixed"><parent link="palm"/><child link="b"/></joint>)");
   detached.replace(detached.find(R"(<parent link="palm"/><child link="a"/>)"), 21, R"(<parent link="f_tip"/>)");
   EXPECT_NE(message(detached).find("not connected to the root"), std::string::npos) << message(detached);
+  // Physically impossible values were accepted: a negative mass, a negative fingertip radius,
+  // an origin 1e308 m away (its kinematics overflow to inf).
+  std::string neg_mass = bad_mass;
+  neg_mass.replace(neg_mass.find("abc"), 3, "-1");
+  EXPECT_NE(message(neg_mass).find("negative mass"), std::string::npos) << message(neg_mass);
+  std::string neg_radius = tiny();
+  neg_radius.replace(neg_radius.find("radius=\"0.01\""), 13, "radius=\"-0.01\"");
+  EXPECT_NE(message(neg_radius).find("'f_tip' collision size must be positive"), std::string::npos)
+      << message(neg_radius);
+  std::string far = tiny();
+  far.replace(far.find("xyz=\"0.1 0 0\""), 13, "xyz=\"1e308 0 0\"");
+  EXPECT_NE(message(far).find("joint 'j2' origin"), std::string::npos) << message(far);
   EXPECT_NE(message("<robot name='x'><link name='a'/>").find("malformed URDF"), std::string::npos);
   EXPECT_NE(message("not xml at all").find("malformed URDF"), std::string::npos);
   EXPECT_THROW(HandModel::from_urdf_file("/nonexistent.urdf"), std::invalid_argument);
