@@ -15,6 +15,7 @@ Each prints one JSON line on stdout.
 from __future__ import annotations
 
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -85,8 +86,10 @@ def campaign_scaling(counts=(100, 1000, 10000), workers=(1, 2)) -> list[dict]:
     rows = []
     for n in counts:
         for w in workers:
+            load = [round(x, 2) for x in os.getloadavg()]
             with tempfile.TemporaryDirectory(prefix="ndacatch-bench-") as d:
                 r = measure("campaign", n, w, d)
+            r["load_before"] = load
             r["trials_per_s"] = n / r["wall_s"]
             r["ms_per_trial"] = r["wall_s"] / n * 1e3
             rows.append(r)

@@ -170,21 +170,26 @@ def run(suites=SUITES, *, quick: bool = False, max_trials: int = COUNTS[-1], sim
         raise ValueError(f"max_trials must be an integer >= 1, got {max_trials!r}")
     if quick:
         max_trials, sim_trials, sim_ticks, repeat = min(max_trials, 100), 1, sim_ticks or 300, min(repeat, 2000)
-    out = {"machine": machine(), "load_before": _load(), "quick": quick}
+    # The machine may be shared: its load is recorded as each suite starts.
+    out = {"machine": machine(), "load_before": _load(), "quick": quick, "load_at_start_of": {}}
     if "grasp" in suites:
+        out["load_at_start_of"]["grasp"] = _load()
         from ndacatch import bench  # noqa: PLC0415
 
         out["grasp"] = bench.run(repeat)
     if "sim" in suites:
+        out["load_at_start_of"]["sim"] = _load()
         out["sim"] = sim_compare(sim_trials, sim_ticks, progress=progress)
     if "campaign" in suites:
         from ndacatch import bench_campaign  # noqa: PLC0415
 
+        out["load_at_start_of"]["campaign"] = _load()
         counts = tuple(c for c in COUNTS if c <= max_trials) or (max_trials,)
         out["campaign"] = bench_campaign.campaign_scaling(counts)
     if "memory" in suites:
         from ndacatch import bench_campaign  # noqa: PLC0415
 
+        out["load_at_start_of"]["memory"] = _load()
         out["memory"] = bench_campaign.memory(300 if quick else 1000)
         if "campaign" in out:  # a worker of the 2-worker runs: the largest reaped child
             out["memory"]["campaign_worker"] = [{"trials": r["trials"], "kb": r["children_kb"]}
@@ -212,7 +217,9 @@ def to_markdown(r: dict, command: str) -> str:
              + (f", pybullet {r['sim']['pybullet']['versions']['pybullet']}, opencv-python-headless "
                 f"{r['sim']['pybullet']['versions']['opencv']}" if "versions" in r.get("sim", {}).get("pybullet", {})
                 else "") + ".",
-             f"Load average (1, 5, 15 min) before: {r['load_before']}, after: {r['load_after']}"
+             f"Load average (1, 5, 15 min) before: {r['load_before']}, "
+             + "".join(f"at the start of {k}: {v}, " for k, v in r.get("load_at_start_of", {}).items() if v)
+             + f"after: {r['load_after']}"
              + (" (a quick smoke run: small counts)" if r.get("quick") else "") + ".", ""]
     if "grasp" in r:
         from ndacatch import bench  # noqa: PLC0415
@@ -227,10 +234,11 @@ def to_markdown(r: dict, command: str) -> str:
                   "`run_campaign` on the paper scenario into a fresh directory, in a fresh process, timed from "
                   "the call to the summary on disk (worker start-up, each worker's 21-candidate plan and one "
                   "fsync'ed JSON line per trial included).", "",
-                  "| trials | workers | wall (s) | trials/s | ms per trial | caught |", "|---|---|---|---|---|---|"]
+                  "| trials | workers | wall (s) | trials/s | ms per trial | caught | load average before |",
+                  "|---|---|---|---|---|---|---|"]
         for c in r["campaign"]:
             lines.append(f"| {c['trials']:,} | {c['workers']} | {c['wall_s']:.1f} | {c['trials_per_s']:.1f} | "
-                         f"{c['ms_per_trial']:.1f} | {c['caught']}/{c['trials']} |")
+                         f"{c['ms_per_trial']:.1f} | {c['caught']}/{c['trials']} | {c.get('load_before', [''])[0]} |")
         lines.append("")
     if "memory" in r:
         mem = r["memory"]
