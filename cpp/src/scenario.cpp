@@ -3,6 +3,8 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -37,7 +39,11 @@ class Reader {
   void integer(const std::string& key, int& out) {
     if (const toml::node* n = find(key)) {
       if (!n->is_integer()) fail(path(key), "must be an integer");
-      out = static_cast<int>(n->as_integer()->get());
+      const std::int64_t v = n->as_integer()->get();
+      // Checked before narrowing: 4294967552 would otherwise wrap to 256.
+      if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        fail(path(key), "integer out of range");
+      out = static_cast<int>(v);
     }
   }
   void text(const std::string& key, std::string& out) {

@@ -52,6 +52,9 @@ TEST(Scenario, BadFilesAreClearErrors) {
   EXPECT_NE(message("[release]\nposition = [1, 2]").find("array of 3"), std::string::npos);
   EXPECT_NE(message("mode = 'magic'").find("mode"), std::string::npos);
   EXPECT_NE(message("[ball\nmass = 1").find("<string>:1"), std::string::npos);
+  // 2^32 + 256 wrapped to a valid 256 when narrowed to int.
+  EXPECT_NE(message("[camera]\nwidth = 4294967552").find("camera.width: integer out of range"), std::string::npos)
+      << message("[camera]\nwidth = 4294967552");
   EXPECT_THROW(load_scenario_file("/nonexistent.toml"), std::invalid_argument);
 }
 
