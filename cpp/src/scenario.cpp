@@ -194,18 +194,22 @@ Scenario from_table(const toml::table& root) {
   pl.number("ball_speed_x", s.planner.ball_speed_x);
   pl.finish();
   if (!(z_step > 0) || !(z_max >= z_min)) fail("planner", "needs z_step > 0 and z_max >= z_min");
-  const int n = static_cast<int>(std::floor((z_max - z_min) / z_step + 1e-9)) + 1;
-  if (n > 1000) fail("planner", "more than 1000 candidates");
+  // Counts are bounded as doubles before any int conversion: a tiny step gave
+  // an out-of-range (undefined) cast for z and an endless loop for y.
+  const double nz = std::floor((z_max - z_min) / z_step + 1e-9) + 1;
+  if (!(nz <= 1000)) fail("planner", "more than 1000 candidates");
   s.planner.z_c.clear();
-  for (int i = 0; i < n; ++i) s.planner.z_c.push_back(z_min + i * z_step);
+  for (int i = 0; i < static_cast<int>(nz); ++i) s.planner.z_c.push_back(z_min + i * z_step);
   if (!(y_step > 0) || !(y_max >= y_min) || y_min > 0 || y_max < 0)
     fail("planner", "needs y_step > 0 and y_min <= 0 <= y_max");
+  const double ny = std::floor((y_max - y_min) / y_step + 1e-9) + 1;
+  if (!(ny <= 51)) fail("planner", "more than 50 lateral rows");
   s.lateral_rows.clear();
-  for (int k = 0; y_min + k * y_step <= y_max + 1e-9; ++k) {
+  for (int k = 0; k < static_cast<int>(ny); ++k) {
     const double y = y_min + k * y_step;
     if (std::abs(y) > 1e-9) s.lateral_rows.push_back(y);
-    if (s.lateral_rows.size() > 50) fail("planner", "more than 50 lateral rows");
   }
+  if (s.lateral_rows.size() > 50) fail("planner", "more than 50 lateral rows");
   s.planner.ball_radius = s.world.ball.radius;
   s.planner.x2 = s.control.x2;
   r.finish();

@@ -55,6 +55,11 @@ TEST(Scenario, BadFilesAreClearErrors) {
   // 2^32 + 256 wrapped to a valid 256 when narrowed to int.
   EXPECT_NE(message("[camera]\nwidth = 4294967552").find("camera.width: integer out of range"), std::string::npos)
       << message("[camera]\nwidth = 4294967552");
+  // A tiny z step overflowed the int cast of the candidate count (UB: zero candidates); a tiny
+  // y step looped for ever.
+  EXPECT_NE(message("[planner]\nz_step = 1e-300").find("more than 1000 candidates"), std::string::npos);
+  EXPECT_NE(message("[planner]\ny_min = 0.0\ny_max = 1.0\ny_step = 1e-300").find("more than 50 lateral rows"),
+            std::string::npos);
   EXPECT_THROW(load_scenario_file("/nonexistent.toml"), std::invalid_argument);
 }
 
