@@ -1,0 +1,56 @@
+"""Long-run stability: consecutive trials in one process do not grow its memory."""
+
+import pytest
+
+from ndacatch import reliability
+
+# 300 trials after 100 of warm-up: a leak of one trial's smallest log (1200 ticks x 3 doubles,
+# ~29 KB) would show as ~29,000 bytes/trial; allocator noise measured here is below ~100.
+TRIALS, EVERY, WARMUP = 300, 25, 100
+MAX_SLOPE = 2000  # bytes per trial
+MAX_GROWTH = 4 * 1024 * 1024  # bytes over the 200 measured trials
+
+
+def test_300_trials_in_one_process_do_not_grow_memory():
+    r = reliability.measure(reliability.trial_runner(), TRIALS, EVERY, WARMUP)
+    assert r["errors"] == 0, r["first_error"]
+    assert sum(r["outcomes"].values()) == TRIALS and r["outcomes"].get("caught", 0) == TRIALS  # paper.toml: all caught
+    assert r["slope_bytes_per_trial"] < MAX_SLOPE, r["samples"]
+    assert r["growth_bytes"] < MAX_GROWTH, r["samples"]
+
+
+def test_the_measure_flags_a_deliberate_leak():
+    kept = []
+
+    def leaky(i):
+        # 100 kB kept per "trial": more than the heap the real trials above freed, so the
+        # leak cannot hide in reused memory whatever the test order.
+        kept.append(bytearray(b"x" * 100_000))
+        return "caught"
+
+    r = reliability.measure(leaky, TRIALS, EVERY, WARMUP)
+    assert r["slope_bytes_per_trial"] > MAX_SLOPE  # the bound above would fail on this leak
+    assert r["slope_bytes_per_trial"] == pytest.approx(100_000, rel=0.3)
+    assert r["growth_bytes"] > 0.5 * 100_000 * (TRIALS - WARMUP)
+    assert r["outcomes"] == {"caught": TRIALS}
+
+
+def test_errors_are_counted_not_fatal_and_bad_arguments_rejected():
+    def flaky(i):
+        if i % 50 == 7:
+            raise RuntimeError("boom")
+        return "missed"
+
+    r = reliability.measure(flaky, 100, 10, 0)
+    assert r["errors"] == 2 and r["first_error"] == "trial 7: RuntimeError: boom"
+    assert r["outcomes"] == {"missed": 98}
+    with pytest.raises(ValueError, match="warmup"):
+        reliability.measure(flaky, 10, 1, 10)
+
+
+def test_main_prints_the_figures(capsys, tmp_path):
+    out = tmp_path / "r.json"
+    assert reliability.main(["--trials", "3", "--every", "1", "--warmup", "1", "--quiet", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "trials: 3" in text and "crashes: 0" in text and "bytes/trial" in text
+    assert out.read_text().count('"trials": 3') == 1
