@@ -13,7 +13,7 @@ namespace {
 int link_arg(const HandModel& h, const py::handle& link) {
   if (py::isinstance<py::str>(link)) return h.link_index(link.cast<std::string>());
   if (py::isinstance<py::int_>(link) && !py::isinstance<py::bool_>(link)) {
-    const int i = link.cast<int>();
+    const int i = py_convert::integer(link, "link index");
     if (i < 0 || i >= static_cast<int>(h.links().size()))
       throw py::value_error("link index " + std::to_string(i) + " out of range");
     return i;
@@ -24,7 +24,7 @@ int link_arg(const HandModel& h, const py::handle& link) {
 int finger_arg(const HandModel& h, const py::handle& finger) {
   if (py::isinstance<py::str>(finger)) return h.finger_index(finger.cast<std::string>());
   if (py::isinstance<py::int_>(finger) && !py::isinstance<py::bool_>(finger)) {
-    const int i = finger.cast<int>();
+    const int i = py_convert::integer(finger, "finger index");
     if (i < 0 || i >= h.n_fingers()) throw py::value_error("finger index " + std::to_string(i) + " out of range");
     return i;
   }
@@ -164,6 +164,8 @@ void init_hand_model(py::module_& m) {
             std::vector<int> t;
             if (touching.is_none())
               for (int f = 0; f < h.n_fingers(); ++f) t.push_back(f);
+            else if (!py::isinstance<py::sequence>(touching) || py::isinstance<py::str>(touching))
+              throw py::type_error("touching must be a sequence of fingers (names or indices) or None");
             else
               for (const auto& f : touching.cast<py::sequence>()) t.push_back(finger_arg(h, f));
             const Clearance c = hand_clearance(h, q_arg(h, q), py_convert::vector(center, "ball_center", 3), radius, t);

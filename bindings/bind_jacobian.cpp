@@ -10,7 +10,8 @@ void init_jacobian(py::module_& m) {
   m.def(
       "hand_jacobian",
       [](const py::handle& finger_jacobians) {
-        if (!py::isinstance<py::sequence>(finger_jacobians) || py::isinstance<py::str>(finger_jacobians))
+        if (!py::isinstance<py::sequence>(finger_jacobians) || py::isinstance<py::str>(finger_jacobians) ||
+            (py::isinstance<py::array>(finger_jacobians) && finger_jacobians.cast<py::array>().ndim() == 0))
           throw py::type_error("finger_jacobians must be a sequence of 2-D arrays");
         std::vector<Eigen::MatrixXd> blocks;
         int i = 0;

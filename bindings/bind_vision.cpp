@@ -130,8 +130,8 @@ Scene scene_from_dict(const py::dict& d) {
     const py::dict e = as_dict(h, w);
     const std::set<std::string> keys{"center", "radius", "color", "id", "dynamic", "velocity"};
     add_sphere(s, get(e, "center", keys, w), py_convert::scalar(get(e, "radius", keys, w, py::float_(0.031)), "radius"),
-               get(e, "color", keys, w, py::int_(255)), get(e, "id", keys, w, py::int_(0)).cast<int>(),
-               get(e, "dynamic", keys, w, py::bool_(false)).cast<bool>(), get(e, "velocity", keys, w));
+               get(e, "color", keys, w, py::int_(255)), py_convert::integer(get(e, "id", keys, w, py::int_(0)), w + "['id']"),
+               py_convert::boolean(get(e, "dynamic", keys, w, py::bool_(false)), w + "['dynamic']"), get(e, "velocity", keys, w));
   }
   i = 0;
   for (const auto& h : list("capsules")) {
@@ -139,8 +139,8 @@ Scene scene_from_dict(const py::dict& d) {
     const py::dict e = as_dict(h, w);
     const std::set<std::string> keys{"a", "b", "radius", "color", "id", "dynamic"};
     add_capsule(s, get(e, "a", keys, w), get(e, "b", keys, w), py_convert::scalar(get(e, "radius", keys, w), "radius"),
-                get(e, "color", keys, w, py::int_(128)), get(e, "id", keys, w, py::int_(0)).cast<int>(),
-                get(e, "dynamic", keys, w, py::bool_(false)).cast<bool>());
+                get(e, "color", keys, w, py::int_(128)), py_convert::integer(get(e, "id", keys, w, py::int_(0)), w + "['id']"),
+                py_convert::boolean(get(e, "dynamic", keys, w, py::bool_(false)), w + "['dynamic']"));
   }
   i = 0;
   for (const auto& h : list("boxes")) {
@@ -148,7 +148,7 @@ Scene scene_from_dict(const py::dict& d) {
     const py::dict e = as_dict(h, w);
     const std::set<std::string> keys{"pose", "size", "color", "id", "dynamic"};
     add_box(s, get(e, "pose", keys, w), get(e, "size", keys, w), get(e, "color", keys, w, py::int_(128)),
-            get(e, "id", keys, w, py::int_(0)).cast<int>(), get(e, "dynamic", keys, w, py::bool_(false)).cast<bool>());
+            py_convert::integer(get(e, "id", keys, w, py::int_(0)), w + "['id']"), py_convert::boolean(get(e, "dynamic", keys, w, py::bool_(false)), w + "['dynamic']"));
   }
   return s;
 }
@@ -204,14 +204,12 @@ void init_vision(py::module_& m) {
              };
              const auto size = [](const py::handle& h, const char* n, int dflt) {
                if (h.is_none()) return dflt;
-               if (!py::isinstance<py::int_>(h) || py::isinstance<py::bool_>(h))
-                 throw py::type_error(std::string(n) + " must be an int");
-               return h.cast<int>();
+               return py_convert::integer(h, n);
              };
              return Camera(num(fx, "fx", d.fx()), num(fy, "fy", d.fy()), num(cx, "cx", d.cx()), num(cy, "cy", d.cy()),
                            size(width, "width", d.width()), size(height, "height", d.height()),
                            pose.is_none() ? d.pose() : pose_arg(pose, "pose"),
-                           color.is_none() ? d.color() : color.cast<bool>());
+                           color.is_none() ? d.color() : py_convert::boolean(color, "color"));
            }),
            py::kw_only(), py::arg("fx") = py::none(), py::arg("fy") = py::none(), py::arg("cx") = py::none(),
            py::arg("cy") = py::none(), py::arg("width") = py::none(), py::arg("height") = py::none(),

@@ -1,6 +1,7 @@
 #include "convert.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace ndacatch::py_convert {
 
@@ -72,9 +73,35 @@ double scalar(const py::handle& obj, const char* name) {
   if (py::isinstance<py::bool_>(obj) || !(py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj)
                                           || py::hasattr(obj, "__float__")))
     throw py::type_error(n + " must be a real number");
-  const double v = obj.cast<double>();
+  double v;
+  try {
+    v = obj.cast<double>();  // e.g. a 1-element array has __float__ but does not cast
+  } catch (const py::cast_error&) {
+    throw py::type_error(n + " must be a real number, got " + std::string(py::str(py::type::of(obj).attr("__name__"))));
+  }
   if (!std::isfinite(v)) throw py::value_error(n + " must be finite");
   return v;
+}
+
+int integer(const py::handle& obj, const std::string& name) {
+  const bool is_int = py::isinstance<py::int_>(obj) ||
+                      (py::hasattr(obj, "dtype") && py::hasattr(obj, "__index__") &&
+                       std::string(py::str(obj.attr("dtype").attr("kind"))) == "i");
+  if (py::isinstance<py::bool_>(obj) || !is_int) throw py::type_error(name + " must be an integer");
+  const long long v = PyLong_AsLongLong(py::int_(py::reinterpret_borrow<py::object>(obj)).ptr());
+  if (PyErr_Occurred() || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    PyErr_Clear();
+    throw py::value_error(name + " is out of range");
+  }
+  return static_cast<int>(v);
+}
+
+bool boolean(const py::handle& obj, const std::string& name) {
+  if (py::isinstance<py::bool_>(obj)) return obj.cast<bool>();
+  if (py::hasattr(obj, "dtype") && std::string(py::str(obj.attr("dtype").attr("kind"))) == "b" &&
+      py::len(obj.attr("shape")) == 0)
+    return py::bool_(py::reinterpret_borrow<py::object>(obj));
+  throw py::type_error(name + " must be a bool");
 }
 
 }  // namespace ndacatch::py_convert

@@ -32,4 +32,10 @@ std::vector<ContactModel> models(const py::handle& obj, Eigen::Index m);
 // A finite float (rejects bool and non-numbers).
 double scalar(const py::handle& obj, const char* name);
 
+// A Python or numpy integer (not bool) that fits an int: TypeError / ValueError naming `name`.
+int integer(const py::handle& obj, const std::string& name);
+
+// A Python or numpy bool: TypeError naming `name` otherwise.
+bool boolean(const py::handle& obj, const std::string& name);
+
 }  // namespace ndacatch::py_convert
