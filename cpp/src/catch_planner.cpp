@@ -103,6 +103,9 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
   };
   finite_pos(o.ball_radius, "ball_radius");
+  // A ball of 1e154 m left the planner without a single IK start ("q0 must have 9 joint
+  // values, got 0"): a ball this hand can hold is well under a metre.
+  if (o.ball_radius > 1.0) throw std::invalid_argument("ball_radius must be at most 1 m");
   if (!std::isfinite(o.x_c) || !std::isfinite(o.y_c) || !std::isfinite(o.x2) || !std::isfinite(o.ball_speed_x))
     throw std::invalid_argument("x_c, y_c, x2 and ball_speed_x must be finite");
   if (!(o.ball_speed_x < 0)) throw std::invalid_argument("ball_speed_x must be negative (toward the hand)");

@@ -68,6 +68,8 @@ def run_trial(scenario=None, seed: int = 0, *, log: bool = True, time_stages: bo
     """
     if scenario is None:
         scenario = load_scenario()
+    if not isinstance(scenario, _core.Scenario):
+        raise TypeError(f"scenario must be an ndacatch.Scenario (see load_scenario), got {type(scenario).__name__}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     return _core._run_trial(scenario, scenario_hand(scenario), scenario_plan(scenario), int(seed), log, time_stages)
@@ -80,6 +82,10 @@ def _num(x):
 
 def trial_summary(result, scenario=None) -> dict:
     """The JSON-ready summary of a trial (trial.json): the result's scalar attributes."""
+    if not isinstance(result, _core.TrialResult):
+        raise TypeError(f"result must be an ndacatch.TrialResult (from run_trial), got {type(result).__name__}")
+    if scenario is not None and not isinstance(scenario, _core.Scenario):
+        raise TypeError(f"scenario must be an ndacatch.Scenario or None, got {type(scenario).__name__}")
     d = {
         "outcome": result.outcome,
         "detail": result.detail,

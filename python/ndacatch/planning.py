@@ -64,6 +64,8 @@ class Plan:
 
     def nearest(self, z: float) -> int:
         """Index of the feasible candidate nearest height z (clamped to the range)."""
+        if isinstance(z, (bool, str, bytes)) or not isinstance(z, (int, float, np.integer, np.floating)):
+            raise TypeError(f"z must be a number, got {type(z).__name__}")
         if not math.isfinite(z):
             raise ValueError(f"z must be finite, got {z}")
         idx = [i for i, c in enumerate(self.candidates) if c.feasible]
@@ -96,7 +98,7 @@ class Plan:
         try:
             d = json.loads(Path(path).read_text())
             return cls.from_dict(d)
-        except (OSError, json.JSONDecodeError, KeyError, TypeError) as err:
+        except (OSError, ValueError, KeyError, TypeError, IndexError) as err:  # JSONDecodeError is a ValueError
             raise ValueError(f"cannot read a plan from {path}: {err}") from err
 
     @classmethod
@@ -171,6 +173,19 @@ def _candidate(c) -> Candidate:
         evaluations=int(c.evaluations), y_c=float(c.y_c))
 
 
+def _floats(v, name: str) -> np.ndarray:
+    """A flat float array from a list of numbers, or a TypeError naming the argument."""
+    if isinstance(v, (str, bytes, dict)) or v is None:
+        raise TypeError(f"{name} must be a list of numbers, got {type(v).__name__}")
+    try:
+        a = np.asarray(v)
+        if a.dtype.kind not in "fiu":
+            raise TypeError
+        return a.astype(float).ravel()
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a list of numbers, got {v!r:.60}") from None
+
+
 def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: float = 0.031,
                       offset_limit_deg: float = 15.0, model="hard_finger", primary_angles_deg=None,
                       min_clearance: float = 0.0, standby_open_deg: float = 30.0, ball_speed_x: float = -3.0,
@@ -198,12 +213,12 @@ def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: fl
             raise ValueError(f"{k} must be finite, got {v}")
         setattr(o, k, float(v))
     if z_c is not None:
-        z = np.asarray(z_c, dtype=float).ravel()
+        z = _floats(z_c, "z_c")
         if z.size == 0 or not np.all(np.isfinite(z)):
             raise ValueError("z_c must be a non-empty list of finite heights")
         o.z_c = z.tolist()
     if primary_angles_deg is not None:
-        a = np.asarray(primary_angles_deg, dtype=float).ravel()
+        a = _floats(primary_angles_deg, "primary_angles_deg")
         if not np.all(np.isfinite(a)):
             raise ValueError("primary_angles_deg must be finite")
         o.primary_angles_deg = a.tolist()
