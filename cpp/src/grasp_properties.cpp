@@ -18,6 +18,13 @@ void check_grasp_pair(const Eigen::Ref<const Eigen::MatrixXd>& G,
   if (J.rows() != G.cols())
     throw std::invalid_argument(std::string(j_name) + " must have as many rows as G has columns (" +
                                 std::to_string(G.cols()) + "), got " + check::dims(J));
+  // The analysis returns dense square null-space bases: G of 111111 x 9 asked for a
+  // 111111 x 111111 one (std::bad_alloc, or the OOM killer where memory is overcommitted).
+  for (const Eigen::Index d : {G.rows(), G.cols(), J.cols()})
+    if (d > kMaxAnalysisSize)
+      throw std::invalid_argument(std::string("G and ") + j_name + " must have at most " +
+                                  std::to_string(kMaxAnalysisSize) + " rows and columns, got G " + check::dims(G) +
+                                  ", " + j_name + " " + check::dims(J));
 }
 
 GraspAnalysis analyze_grasp(const Eigen::Ref<const Eigen::MatrixXd>& G,

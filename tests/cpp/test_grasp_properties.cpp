@@ -5,6 +5,7 @@
 
 #include "grasps.hpp"
 #include "ndacatch/grasp_properties.hpp"
+#include "ndacatch/manipulability.hpp"
 
 using namespace ndacatch;
 using test_grasps::antipodal;
@@ -119,4 +120,17 @@ TEST(AnalyticGrasps, BadInput) {
   EXPECT_THROW(analyze_grasp(Gn, g.J), std::invalid_argument);
   EXPECT_THROW(analyze_grasp(g.G, g.J, 0.0), std::invalid_argument);
   EXPECT_THROW(analyze_arm_hand(g.G, g.J, Eigen::MatrixXd::Ones(8, 1)), std::invalid_argument);
+}
+
+TEST(GraspProperties, OversizedInputIsAClearErrorNotAnAllocation) {
+  // G of 111111 x 9 made analyze_grasp allocate a 111111^2 null-space basis (std::bad_alloc).
+  const Eigen::MatrixXd G = Eigen::MatrixXd::Zero(kMaxAnalysisSize + 1, 3), J = Eigen::MatrixXd::Identity(3, 3);
+  try {
+    analyze_grasp(G, J);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 4096 rows and columns"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(manipulability(Eigen::MatrixXd::Zero(6, 3), Eigen::MatrixXd::Zero(3, kMaxAnalysisSize + 1)),
+               std::invalid_argument);
 }

@@ -7,6 +7,10 @@ namespace ndacatch {
 
 constexpr double kDefaultRtol = 1e-9;
 
+// Largest side of G or J the analyses accept: their null-space bases are dense and square in
+// each side (4096^2 doubles = 134 MB), and the SVDs cubic in it.
+constexpr Eigen::Index kMaxAnalysisSize = 4096;
+
 struct GraspAnalysis {
   int n_v = 0;  // object twist dimension (rows of G)
   int l = 0;    // contact rows (columns of G, rows of J)
