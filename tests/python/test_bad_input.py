@@ -73,3 +73,44 @@ def test_results_are_float64_arrays():
         assert isinstance(arr, np.ndarray) and arr.dtype == np.float64 and arr.ndim == 2
     m = nc.manipulability(G, J)
     assert m.eigenvalues.shape == (6,) and m.axes.shape == (6, 6)
+
+
+HAND = nc.Hand.nda()
+Q = HAND.mid_range()
+
+
+@pytest.mark.parametrize("call,err,match", [
+    # Each of these escaped as RuntimeError ("Unable to cast Python instance ...") or IndexError.
+    (lambda: HAND.link_pose(Q, 2**70), ValueError, "link index is out of range"),
+    (lambda: HAND.fingertip_center(Q, -(2**70)), ValueError, "finger index is out of range"),
+    (lambda: HAND.clearance(Q, [0.07, 0, 0], 0.031, touching=5), TypeError, "touching must be a sequence"),
+    (lambda: nc.World(ball_radius=np.array([0.03])), TypeError, "ball_radius must be a real number"),
+    (lambda: nc.Camera(color="abc"), TypeError, "color must be a bool"),
+    (lambda: nc.Camera(width=2**70), ValueError, "width is out of range"),
+    (lambda: nc.hand_jacobian(np.array(0.0)), TypeError, "finger_jacobians must be a sequence"),
+    (lambda: nc.Scene.from_dict({"spheres": [{"center": (0, 0, 0), "id": "x"}]}), TypeError,
+     r"scene\['spheres'\]\[0\]\['id'\] must be an integer"),
+    (lambda: nc.Scene.from_dict({"spheres": [{"center": (0, 0, 0), "dynamic": "yes"}]}), TypeError,
+     r"\['dynamic'\] must be a bool"),
+    # Python-level: AttributeError / numpy's conversion message / an internal q0 error before.
+    (lambda: nc.run_trial("paper.toml"), TypeError, "scenario must be an ndacatch.Scenario"),
+    (lambda: nc.trial_summary("x"), TypeError, "result must be an ndacatch.TrialResult"),
+    (lambda: nc.plan_catch_grasps(HAND, z_c="abc"), TypeError, "z_c must be a list of numbers"),
+    (lambda: nc.plan_catch_grasps(HAND, z_c=[0.0], ball_radius=1e154), ValueError, "ball_radius must be at most 1 m"),
+    (lambda: nc.analyze_grasp(np.zeros((111111, 9)), np.eye(9)), ValueError, "at most 4096 rows and columns"),
+])
+def test_conversion_failures_are_named_errors(call, err, match):
+    with pytest.raises(err, match=match):
+        call()
+
+
+def test_a_plan_file_with_bad_values_is_a_value_error(tmp_path):
+    plan = nc.plan_catch_grasps(HAND, z_c=[0.0], max_evaluations=10)
+    d = plan.to_dict()
+    d["q_standby"] = ["a"] * 9  # numpy's "could not convert string to float" escaped before
+    import json
+    (tmp_path / "p.json").write_text(json.dumps(d))
+    with pytest.raises(ValueError, match="cannot read a plan"):
+        nc.Plan.load(tmp_path / "p.json")
+    with pytest.raises(TypeError, match="z must be a number"):
+        plan.nearest(np.zeros(2))
