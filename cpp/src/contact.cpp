@@ -37,7 +37,9 @@ std::string contact_model_name(ContactModel model) {
 
 Eigen::Matrix3d contact_frame(const Eigen::Vector3d& normal) {
   if (!normal.allFinite()) throw std::invalid_argument("normal contains NaN or infinite values");
-  const double len = normal.norm();
+  // stableNorm: the plain norm of (7.7e153, 7.7e153, 7.7e153) overflows to inf and the
+  // frame came out all zeros.
+  const double len = normal.stableNorm();
   if (!(len > 1e-12)) throw std::invalid_argument("normal has zero length");
   const Eigen::Vector3d x = normal / len;
   // Seed the tangent from the world axis least aligned with the normal, so

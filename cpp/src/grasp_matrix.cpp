@@ -70,7 +70,7 @@ Eigen::MatrixXd planar_grasp_matrix(const Eigen::Ref<const Eigen::MatrixXd>& poi
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(rotation ? 3 : 2, total_rows(models, true));
   Eigen::Index col = 0;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const Eigen::Vector2d x = normals.row(i).transpose().normalized();
+    const Eigen::Vector2d x = normals.row(i).transpose().stableNormalized();  // no overflow for huge normals
     const Eigen::Vector2d y(-x.y(), x.x());
     const Eigen::Vector2d r = points.row(i).transpose() - center;
     const auto cross = [&](const Eigen::Vector2d& f) { return r.x() * f.y() - r.y() * f.x(); };

@@ -100,3 +100,10 @@ TEST(Jacobian, BlockDiagonalAndArmHand) {
   EXPECT_THROW(arm_hand_jacobian(J, Eigen::MatrixXd::Ones(3, 1)), std::invalid_argument);
   EXPECT_THROW(hand_jacobian({}), std::invalid_argument);
 }
+
+TEST(ContactFrame, HugeNormalsDoNotOverflow) {
+  // |n|^2 overflowed to inf: the frame of (7.7e153, 7.7e153, 7.7e153) came out all zeros.
+  const Eigen::Matrix3d R = contact_frame(Eigen::Vector3d::Constant(7.7e153));
+  EXPECT_TRUE((R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  EXPECT_TRUE(R.col(0).isApprox(Eigen::Vector3d::Constant(1 / std::sqrt(3.0)), 1e-12));
+}
