@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -166,6 +167,8 @@ std::string finger_name_of(const std::string& tip) {
 }  // namespace
 
 HandModel HandModel::from_urdf_file(const std::string& path) {
+  // A directory opens as a stream on Linux and reads as empty ("Error document empty").
+  if (std::filesystem::is_directory(path)) throw std::invalid_argument("cannot read URDF file '" + path + "': is a directory");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read URDF file '" + path + "'");
   std::stringstream ss;
