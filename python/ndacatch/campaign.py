@@ -44,9 +44,9 @@ def trial_record(index: int, seed: int) -> dict:
     """Run trial `index` (seed `seed`) of the worker's scenario and return its record."""
     from ndacatch import catching  # noqa: PLC0415
 
-    _test_kill_hook(index)
     scenario = _worker["scenario"]
     r = catching.run_trial(scenario, seed, log=False)
+    _test_kill_hook(index)  # after the simulation, before the record leaves the worker
     rec = {"trial": index, "seed": seed, "mode": scenario.mode}
     rec.update(catching.trial_summary(r, scenario))
     rec["lateral_deviation"] = None if math.isnan(r.lateral_deviation) else float(r.lateral_deviation)
@@ -57,7 +57,8 @@ def trial_record(index: int, seed: int) -> dict:
 
 def _test_kill_hook(index: int) -> None:
     """For the reliability test: NDACATCH_TEST_KILL="trial:markerfile" makes the worker that
-    runs that trial SIGKILL itself, once (the marker file records that it happened)."""
+    runs that trial SIGKILL itself once, mid-trial: simulated but not yet recorded (the marker
+    file records that it happened)."""
     spec = os.environ.get("NDACATCH_TEST_KILL")
     if not spec:
         return

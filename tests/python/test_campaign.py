@@ -97,6 +97,11 @@ def test_a_killed_worker_does_not_lose_or_repeat_a_trial(tmp_path, monkeypatch):
     marker = tmp_path / "killed"
     monkeypatch.setenv("NDACATCH_TEST_KILL", f"4:{marker}")
     s = campaign.run_campaign(LATERAL, 10, 11, tmp_path / "w", workers=2, progress=False)
-    assert marker.exists()  # the worker running trial 4 was SIGKILLed mid-campaign
-    trials = sorted(r["trial"] for r in campaign.read_records(tmp_path / "w"))
-    assert trials == list(range(10)) and s["trials"] == 10
+    assert marker.exists()  # the worker running trial 4 was SIGKILLed mid-trial
+    recs = campaign.read_records(tmp_path / "w")
+    trials = [r["trial"] for r in recs]
+    assert len(trials) == 10 and sorted(trials) == list(range(10)) and s["trials"] == 10  # each exactly once
+    # and each record is the one an undisturbed run writes (the killed trial re-ran from its seed)
+    monkeypatch.delenv("NDACATCH_TEST_KILL")
+    campaign.run_campaign(LATERAL, 10, 11, tmp_path / "ref", workers=1, progress=False)
+    assert sorted(recs, key=lambda r: r["trial"]) == _records(tmp_path / "ref")
