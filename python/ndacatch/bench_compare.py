@@ -236,9 +236,17 @@ def to_markdown(r: dict, command: str) -> str:
                   "fsync'ed JSON line per trial included).", "",
                   "| trials | workers | wall (s) | trials/s | ms per trial | caught | load average before |",
                   "|---|---|---|---|---|---|---|"]
+        cores = r["machine"]["cores"] or 1
+        busy = False
         for c in r["campaign"]:
+            load = c.get("load_before", [0])[0]
+            mark = " *" if load > cores else ""
+            busy |= bool(mark)
             lines.append(f"| {c['trials']:,} | {c['workers']} | {c['wall_s']:.1f} | {c['trials_per_s']:.1f} | "
-                         f"{c['ms_per_trial']:.1f} | {c['caught']}/{c['trials']} | {c.get('load_before', [''])[0]} |")
+                         f"{c['ms_per_trial']:.1f} | {c['caught']}/{c['trials']} | {load}{mark} |")
+        if busy:
+            lines += ["", f"\\* started with a 1-minute load average above the {cores} cores: other jobs shared the "
+                      "machine during that run, so its time per trial includes waiting for a core."]
         lines.append("")
     if "memory" in r:
         mem = r["memory"]
