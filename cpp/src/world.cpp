@@ -32,6 +32,17 @@ void check_finite3(const Eigen::Vector3d& v, const char* name) {
   if (!v.allFinite()) throw std::invalid_argument(std::string(name) + " contains NaN or infinite values");
 }
 
+// Beyond these the 1 ms Bullet step returns NaN (a spin of 3e88 rad/s did within a few steps);
+// a thrown ball is metres, metres per second and hundreds of rad/s.
+constexpr double kMaxPosition = 100.0, kMaxSpeed = 100.0, kMaxSpin = 1e4, kMaxGravity = 1e3;
+
+void check_bounded3(const Eigen::Vector3d& v, const char* name, double max, const char* unit) {
+  check_finite3(v, name);
+  if (v.norm() > max)
+    throw std::invalid_argument(std::string(name) + " must be at most " + std::to_string(static_cast<int>(max)) + " " +
+                                unit + " in magnitude");
+}
+
 void check_options(const WorldOptions& o) {
   auto pos = [](double v, const char* n) {
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
@@ -52,11 +63,12 @@ void check_options(const WorldOptions& o) {
   if (!std::isfinite(o.table.top_z) || !(o.table.x_max > o.table.x_min) || !(o.table.y_half > 0))
     throw std::invalid_argument("table extents must be finite, x_max > x_min, y_half > 0");
   pos(o.dt, "dt");
-  check_finite3(o.gravity, "gravity");
+  check_bounded3(o.gravity, "gravity", kMaxGravity, "m/s^2");
+  if (o.dt > 0.01) throw std::invalid_argument("dt must be at most 0.01 s");
   if (!std::isfinite(o.bounce_lateral_velocity)) throw std::invalid_argument("bounce_lateral_velocity must be finite");
-  check_finite3(o.release.position, "release.position");
-  check_finite3(o.release.velocity, "release.velocity");
-  check_finite3(o.release.spin, "release.spin");
+  check_bounded3(o.release.position, "release.position", kMaxPosition, "m");
+  check_bounded3(o.release.velocity, "release.velocity", kMaxSpeed, "m/s");
+  check_bounded3(o.release.spin, "release.spin", kMaxSpin, "rad/s");
   pos(o.servo.joint1_acceleration, "servo.joint1_acceleration");
   pos(o.servo.flexion_acceleration, "servo.flexion_acceleration");
   pos(o.servo.bandwidth_hz, "servo.bandwidth_hz");
@@ -310,9 +322,9 @@ void World::resolve_table() {
 }
 
 void World::set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, const Eigen::Vector3d& spin) {
-  check_finite3(position, "position");
-  check_finite3(velocity, "velocity");
-  check_finite3(spin, "spin");
+  check_bounded3(position, "position", kMaxPosition, "m");
+  check_bounded3(velocity, "velocity", kMaxSpeed, "m/s");
+  check_bounded3(spin, "spin", kMaxSpin, "rad/s");
   btTransform T;
   T.setIdentity();
   T.setOrigin(bt(position));

@@ -209,3 +209,18 @@ TEST(TableBounce, OffTheTableNothingHappens) {
   EXPECT_FALSE(resolve_table_contact(b, t, 0.05, 0.031, 1e-3, 9.81).touching);
   EXPECT_EQ(b.velocity.z(), -1.0);
 }
+
+TEST(World, AbsurdBallStatesAreRejectedNotTurnedIntoNaN) {
+  // A spin of 3e88 rad/s was accepted and the ball's state was NaN a few steps later.
+  World w(nda(), WorldOptions{});
+  EXPECT_THROW(w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Constant(3e88)),
+               std::invalid_argument);
+  EXPECT_THROW(w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-1e6, 0, 0), Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-100, 0, 0), Eigen::Vector3d(0, 1e4, 0));  // the limits
+  w.step(50);
+  EXPECT_TRUE(w.ball_position().allFinite() && w.ball_spin().allFinite() && w.q().allFinite());
+  WorldOptions o;
+  o.release.spin = Eigen::Vector3d::Constant(3e88);
+  EXPECT_THROW(World(nda(), o), std::invalid_argument);
+}

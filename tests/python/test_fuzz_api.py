@@ -179,7 +179,7 @@ def test_hand_ik_jacobian_clearance(data):
     fingers = st.one_of(st.lists(FINGER, max_size=4), JUNK)
     kw, names = mutate(data, dict(q=Q, fingers=[0, 1, 2], points=PTS + [0.07, 0, 0], normals=NRM, models=HF),
                        dict(q=QS, fingers=fingers, points=array_arg((3, 3)), normals=array_arg((3, 3)), models=MODELS),
-                       {"fingers": ["finger"], "models": ["contact model"], "points": ["contact point"],
+                       {"fingers": ["finger"], "models": ["contact model"], "points": ["contact point", "normals"],
                         "normals": ["contact point", "normal"]})
     call("Hand.hand_jacobian", HAND.hand_jacobian, kw, shaped(), names=names)
     kw, names = mutate(data, dict(q=Q, ball_center=(0.07, 0, 0), ball_radius=0.031, touching=None),
