@@ -81,6 +81,12 @@ TEST(CatchPlanner, DeterministicAndValidated) {
   }
   o.z_c = {NAN};
   EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
+  o.z_c.assign(1001, 0.0);  // 10^6 heights planned for ever before the limit
+  EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
+  o.ball_radius = 1e154;  // left the planner without an IK start ("q0 must have 9 joint values")
+  o.z_c = {0.0};
+  EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
+  o.ball_radius = 0.031;
   o.z_c = {0.0};
   o.ball_speed_x = 1.0;
   EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
