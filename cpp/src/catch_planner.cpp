@@ -120,7 +120,7 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
   for (double a : o.primary_angles_deg)
     if (!std::isfinite(a)) throw std::invalid_argument("primary_angles_deg must be finite");
   // The scenario parser's limits, here too: z_c of 10^6 heights planned for ever (and 2 GB).
-  if (o.z_c.empty() || o.z_c.size() > 1000) throw std::invalid_argument("z_c must hold 1 to 1000 heights");
+  if (o.z_c.size() > 1000) throw std::invalid_argument("z_c must hold at most 1000 heights (empty: the default 21)");
   if (o.y_extra.size() > 50) throw std::invalid_argument("y_extra must hold at most 50 lateral rows");
   for (double z : o.z_c)
     if (!std::isfinite(z)) throw std::invalid_argument("z_c values must be finite");
