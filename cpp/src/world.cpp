@@ -52,6 +52,10 @@ void check_options(const WorldOptions& o) {
   };
   pos(o.ball.radius, "ball.radius");
   pos(o.ball.mass, "ball.mass");
+  // A ball of 8e77 m made the first steps NaN.
+  if (o.ball.radius > 1.0) throw std::invalid_argument("ball.radius must be at most 1 m");
+  if (o.ball.mass > 1e3) throw std::invalid_argument("ball.mass must be at most 1000 kg");
+  if (std::abs(o.table.top_z) > kMaxPosition) throw std::invalid_argument("table.top_z must be within 100 m");
   nonneg(o.ball.restitution, "ball.restitution");
   nonneg(o.ball.friction, "ball.friction");
   nonneg(o.ball.rolling_friction, "ball.rolling_friction");

@@ -223,4 +223,7 @@ TEST(World, AbsurdBallStatesAreRejectedNotTurnedIntoNaN) {
   WorldOptions o;
   o.release.spin = Eigen::Vector3d::Constant(3e88);
   EXPECT_THROW(World(nda(), o), std::invalid_argument);
+  WorldOptions big;
+  big.ball.radius = 8e77;  // NaN within the first steps
+  EXPECT_THROW(World(nda(), big), std::invalid_argument);
 }
