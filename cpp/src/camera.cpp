@@ -58,8 +58,9 @@ Camera Camera::look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target
   check::finite(up, "up");
   image_size(width, "width");
   image_size(height, "height");
-  if (!std::isfinite(fov_y) || fov_y <= 0 || fov_y >= M_PI)
-    throw std::invalid_argument("fov_y must be in (0, pi) rad, got " + std::to_string(fov_y));
+  // From 1e-6 rad: a subnormal fov_y gave an infinite focal length, reported as "fx".
+  if (!std::isfinite(fov_y) || fov_y < 1e-6 || fov_y >= M_PI)
+    throw std::invalid_argument("fov_y must be in [1e-6, pi) rad, got " + std::to_string(fov_y));
   const Eigen::Vector3d forward = target - eye;
   if (forward.norm() < 1e-12) throw std::invalid_argument("target must differ from eye");
   const Eigen::Vector3d z = forward.normalized();
