@@ -375,7 +375,7 @@ def test_plan_catch_grasps(data):
                        {"model": ["contact model"]})
 
     def plan_ok(p):
-        assert len(p.candidates) == len(np.ravel(kw["z_c"]))
+        assert len(p.candidates) == (21 if kw["z_c"] is None else len(np.ravel(kw["z_c"])))  # None: the default
         for c in p.feasible:
             finite([c.sigma, c.q_goal, c.contact_points, c.contact_normals])
 

@@ -161,6 +161,8 @@ URDF_VALUES = ["nan", "inf", "-inf", "-1", "0", "1e308", "-1e308", "1e-320", "ab
 def urdf_value(data: bytes):
     """Replace the value of one attribute."""
     spans = [m.span(1) for m in re.finditer(rb'=\s*"([^"]*)"', data)]
+    if not spans:
+        return st.just(data)
     return st.tuples(st.sampled_from(spans), st.sampled_from(URDF_VALUES) | st.floats().map(repr)).map(
         lambda sv: data[:sv[0][0]] + sv[1].encode() + data[sv[0][1]:])
 
