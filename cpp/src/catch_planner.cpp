@@ -103,6 +103,9 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
   };
   finite_pos(o.ball_radius, "ball_radius");
+  // A ball of 1e154 m left the planner without a single IK start ("q0 must have 9 joint
+  // values, got 0"): a ball this hand can hold is well under a metre.
+  if (o.ball_radius > 1.0) throw std::invalid_argument("ball_radius must be at most 1 m");
   if (!std::isfinite(o.x_c) || !std::isfinite(o.y_c) || !std::isfinite(o.x2) || !std::isfinite(o.ball_speed_x))
     throw std::invalid_argument("x_c, y_c, x2 and ball_speed_x must be finite");
   if (!(o.ball_speed_x < 0)) throw std::invalid_argument("ball_speed_x must be negative (toward the hand)");
@@ -116,6 +119,9 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
                                 std::to_string(hand.n_fingers()) + ")");
   for (double a : o.primary_angles_deg)
     if (!std::isfinite(a)) throw std::invalid_argument("primary_angles_deg must be finite");
+  // The scenario parser's limits, here too: z_c of 10^6 heights planned for ever (and 2 GB).
+  if (o.z_c.size() > 1000) throw std::invalid_argument("z_c must hold at most 1000 heights (empty: the default 21)");
+  if (o.y_extra.size() > 50) throw std::invalid_argument("y_extra must hold at most 50 lateral rows");
   for (double z : o.z_c)
     if (!std::isfinite(z)) throw std::invalid_argument("z_c values must be finite");
   for (double y : o.y_extra)

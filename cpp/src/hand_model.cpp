@@ -4,6 +4,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -26,7 +28,56 @@ class CollectErrors : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// TinyXML (under urdfdom) parses elements recursively: a few hundred
+// thousand nested tags overflow the stack. A URDF nests about six deep, so
+// deeper input is rejected before it reaches the parser, as is any DOCTYPE
+// (entity declarations: URDF has no use for them, and they are the stuff of
+// "billion laughs" documents).
+constexpr int kMaxXmlDepth = 100;
+
+void check_xml_shape(const std::string& xml) {
+  int depth = 0;
+  const auto skip_to = [&](std::size_t from, const char* end) {
+    const std::size_t e = xml.find(end, from);
+    return e == std::string::npos ? xml.size() : e + std::char_traits<char>::length(end);
+  };
+  for (std::size_t i = xml.find('<'); i < xml.size(); i = xml.find('<', i)) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skip_to(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0) {
+      i = skip_to(i + 2, "?>");
+    } else if (xml.compare(i, 2, "<!") == 0) {
+      throw std::invalid_argument("malformed URDF: DOCTYPE and entity declarations are not supported");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      --depth;
+      i = skip_to(i + 2, ">");
+    } else {
+      // An opening tag: find its end outside quoted attribute values.
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < xml.size(); ++j) {
+        const char c = xml[j];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      if (j >= xml.size()) return;  // unterminated: the parser reports it
+      if (xml[j - 1] != '/' && ++depth > kMaxXmlDepth)
+        throw std::invalid_argument("malformed URDF: elements nested more than " + std::to_string(kMaxXmlDepth) +
+                                    " deep");
+      i = j + 1;
+    }
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_reporting_errors(const std::string& xml) {
+  check_xml_shape(xml);
   static std::mutex mutex;  // console_bridge's handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   CollectErrors errors;
@@ -41,7 +92,24 @@ urdf::ModelInterfaceSharedPtr parse_reporting_errors(const std::string& xml) {
   if (!model)
     throw std::invalid_argument("malformed URDF: " +
                                 (errors.text_.empty() ? std::string("urdfdom could not parse it") : errors.text_));
+  // urdfdom logs some errors and carries on with a default in place of the
+  // bad value (a mass of "abc" became 0): an error is an error.
+  if (!errors.text_.empty()) throw std::invalid_argument("malformed URDF: " + errors.text_);
   return model;
+}
+
+// Lengths beyond this are not a hand (and, squared in the kinematics, could
+// overflow to inf): origins and sizes must be finite and below it, in metres.
+constexpr double kMaxLength = 1e3;
+
+void check_length(double v, const std::string& what, bool positive) {
+  if (!std::isfinite(v) || std::abs(v) > kMaxLength || (positive && !(v > 0)))
+    throw std::invalid_argument("URDF " + what + " must be " + (positive ? "positive and " : "") + "at most " +
+                                std::to_string(static_cast<int>(kMaxLength)) + " m in size, got " + (std::ostringstream() << v).str());
+}
+
+void check_origin(const urdf::Pose& p, const std::string& what) {
+  for (double v : {p.position.x, p.position.y, p.position.z}) check_length(v, what + " origin", false);
 }
 
 Eigen::Isometry3d to_iso(const urdf::Pose& p) {
@@ -55,6 +123,7 @@ Eigen::Isometry3d to_iso(const urdf::Pose& p) {
 
 Primitive to_primitive(const urdf::Collision& c, const std::string& link) {
   Primitive p;
+  check_origin(c.origin, "link '" + link + "' collision");
   p.origin = to_iso(c.origin);
   if (!c.geometry) throw std::invalid_argument("malformed URDF: link '" + link + "' has a collision without geometry");
   switch (c.geometry->type) {
@@ -79,6 +148,11 @@ Primitive to_primitive(const urdf::Collision& c, const std::string& link) {
       throw std::invalid_argument("URDF link '" + link +
                                   "' has a mesh collision: only box, cylinder and sphere are supported");
   }
+  const std::string what = "link '" + link + "' collision size";
+  if (p.kind != Primitive::Kind::Box) check_length(p.radius, what, true);
+  if (p.kind == Primitive::Kind::Cylinder) check_length(p.length, what, true);
+  if (p.kind == Primitive::Kind::Box)
+    for (int k = 0; k < 3; ++k) check_length(p.size(k), what, true);
   return p;
 }
 
@@ -93,6 +167,8 @@ std::string finger_name_of(const std::string& tip) {
 }  // namespace
 
 HandModel HandModel::from_urdf_file(const std::string& path) {
+  // A directory opens as a stream on Linux and reads as empty ("Error document empty").
+  if (std::filesystem::is_directory(path)) throw std::invalid_argument("cannot read URDF file '" + path + "': is a directory");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read URDF file '" + path + "'");
   std::stringstream ss;
@@ -122,6 +198,13 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
     L.parent = it.parent;
     if (it.link->inertial) {
       const auto& in = *it.link->inertial;
+      if (!(std::isfinite(in.mass) && in.mass >= 0))
+        throw std::invalid_argument("URDF link '" + lname + "' has a negative mass (" + (std::ostringstream() << in.mass).str() + ")");
+      for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+        if (!std::isfinite(v)) throw std::invalid_argument("URDF link '" + lname + "' has a non-finite inertia");
+      if (in.ixx < 0 || in.iyy < 0 || in.izz < 0)
+        throw std::invalid_argument("URDF link '" + lname + "' has a negative moment of inertia");
+      check_origin(in.origin, "link '" + lname + "' inertial");
       L.mass = in.mass;
       const Eigen::Isometry3d o = to_iso(in.origin);
       L.com = o.translation();
@@ -131,6 +214,7 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
     }
     for (const auto& c : it.link->collision_array) L.collisions.push_back(to_primitive(*c, lname));
     if (const auto& j = it.link->parent_joint) {
+      check_origin(j->parent_to_joint_origin_transform, "joint '" + j->name + "'");
       L.origin = to_iso(j->parent_to_joint_origin_transform);
       if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS ||
           j->type == urdf::Joint::PRISMATIC) {
@@ -165,6 +249,16 @@ HandModel HandModel::from_urdf_string(const std::string& xml) {
     // Push children in reverse so that they are visited in URDF order.
     for (auto c = it.link->child_links.rbegin(); c != it.link->child_links.rend(); ++c)
       stack.push_back({*c, index});
+  }
+
+  // A loop that does not pass through the root leaves its links unreachable
+  // from it; urdfdom accepts that, the walk above would silently drop them.
+  if (seen.size() != model->links_.size()) {
+    std::string lost;
+    for (const auto& [name, link] : model->links_)
+      if (!seen.count(name)) lost += (lost.empty() ? "'" : ", '") + name + "'";
+    throw std::invalid_argument("malformed URDF: link(s) " + lost +
+                                " not connected to the root link (a kinematic loop?)");
   }
 
   // Fingers: the leaves, in order of name; the tip must carry a sphere.

@@ -162,6 +162,34 @@ TEST(FingertipIk, UnreachableIsAClearFailure) {
   EXPECT_THROW(fingertip_ik(h, 0, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::UnitX(), q0), std::invalid_argument);
 }
 
+TEST(HandModel, DeepOrEntityLadenXmlIsRejectedBeforeParsing) {
+  // 200000 nested tags overflowed TinyXML's recursive parser (a segfault).
+  std::string deep = "<robot name='x'>";
+  for (int i = 0; i < 200000; ++i) deep += "<a x='/>'>";
+  EXPECT_THROW(
+      {
+        try {
+          HandModel::from_urdf_string(deep);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+  const std::string bomb = "<?xml version='1.0'?><!DOCTYPE r [<!ENTITY a 'aaaaaaaaaa'>"
+                           "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'>]><robot name='&b;'/>";
+  try {
+    HandModel::from_urdf_string(bomb);
+    ADD_FAILURE() << "a DOCTYPE was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("DOCTYPE"), std::string::npos) << e.what();
+  }
+  // Comments, processing instructions, quoted '>' and self-closing tags do not count as depth.
+  std::string ok = "<?xml version='1.0'?><!-- <<<< -->" + tiny();
+  for (int i = 0; i < 500; ++i) ok.insert(ok.find("<link name=\"a\"/>"), "<!-- c --><b x='>'/>");
+  EXPECT_NO_THROW(HandModel::from_urdf_string(ok));
+}
+
 TEST(HandModel, MalformedUrdfsAreClearErrors) {
   auto message = [](const std::string& xml) {
     try {
@@ -182,6 +210,29 @@ TEST(HandModel, MalformedUrdfsAreClearErrors) {
   EXPECT_NE(message(tiny("revolute", R"(<joint name="j3" type="fixed"><parent link="palm"/><child link="f_tip"/></joint>)"))
                 .find("twice"),
             std::string::npos);
+  // urdfdom logs a bad number and carries on with 0 in its place: the loader must not.
+  std::string bad_mass = tiny();
+  bad_mass.replace(bad_mass.find(R"(<link name="palm"/>)"), 19,
+                   R"(<link name="palm"><inertial><mass value="abc"/>)"
+                   R"(<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)");
+  EXPECT_NE(message(bad_mass).find("mass [abc] is not a float"), std::string::npos) << message(bad_mass);
+  // A loop away from the root: j1 hangs link a below f_tip, its own descendant. urdfdom builds
+  // that, and the walk from the root used to drop a and f_tip silently.
+  std::string detached = tiny("revolute", R"(<link name="b"/><joint name="j0" type="fixed"><parent link="palm"/><child link="b"/></joint>)");
+  detached.replace(detached.find(R"(<parent link="palm"/><child link="a"/>)"), 21, R"(<parent link="f_tip"/>)");
+  EXPECT_NE(message(detached).find("not connected to the root"), std::string::npos) << message(detached);
+  // Physically impossible values were accepted: a negative mass, a negative fingertip radius,
+  // an origin 1e308 m away (its kinematics overflow to inf).
+  std::string neg_mass = bad_mass;
+  neg_mass.replace(neg_mass.find("abc"), 3, "-1");
+  EXPECT_NE(message(neg_mass).find("negative mass"), std::string::npos) << message(neg_mass);
+  std::string neg_radius = tiny();
+  neg_radius.replace(neg_radius.find("radius=\"0.01\""), 13, "radius=\"-0.01\"");
+  EXPECT_NE(message(neg_radius).find("'f_tip' collision size must be positive"), std::string::npos)
+      << message(neg_radius);
+  std::string far = tiny();
+  far.replace(far.find("xyz=\"0.1 0 0\""), 13, "xyz=\"1e308 0 0\"");
+  EXPECT_NE(message(far).find("joint 'j2' origin"), std::string::npos) << message(far);
   EXPECT_NE(message("<robot name='x'><link name='a'/>").find("malformed URDF"), std::string::npos);
   EXPECT_NE(message("not xml at all").find("malformed URDF"), std::string::npos);
   EXPECT_THROW(HandModel::from_urdf_file("/nonexistent.urdf"), std::invalid_argument);
