@@ -77,7 +77,7 @@ def toml_value(data: bytes):
 
 
 def scenario_ok(s):
-    assert isinstance(s, nc.Scenario) and s.mode in ("paper", "predictive")
+    assert isinstance(s, nc.Scenario) and s.mode in ("paper", "predictive", "arm")
     finite([s.duration, s.lines, s.ball_radius, s.table_top_z, s.release, s.camera, s.control, s.perturbations])
     assert len(s.planner.z_c) >= 1
     # A valid scenario runs, when its plan is the cached one (a new plan costs 0.4 s and more).
