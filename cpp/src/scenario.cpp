@@ -247,6 +247,17 @@ void validate(const Scenario& s) {
   if (b.restitution < 0 || b.restitution > 1) fail("ball.restitution", "must be in [0, 1]");
   if (s.world.table.restitution < 0 || s.world.table.restitution > 1) fail("table.restitution", "must be in [0, 1]");
   if (b.friction < 0 || s.world.table.friction < 0) fail("friction", "must be >= 0");
+  // What the world would reject at the first trial, named here by key instead.
+  if (b.rolling_friction < 0) fail("ball.rolling_friction", "must be >= 0");
+  if (b.spinning_friction < 0) fail("ball.spinning_friction", "must be >= 0");
+  const auto& t = s.world.table;
+  if (!(t.x_max > t.x_min) || !(t.y_half > 0)) fail("table", "needs x_max > x_min and y_half > 0");
+  if (std::abs(t.top_z) > 100) fail("table.top_z", "must be within 100 m");
+  if (!(s.world.servo.bandwidth_hz > 0) || 2.0 * M_PI * s.world.servo.bandwidth_hz * s.world.dt > 0.3)
+    fail("control.servo_bandwidth_hz", "must be in (0, 0.3 / (2 pi dt)] Hz");
+  if (s.world.release.position.norm() > 100 || s.world.release.velocity.norm() > 100 ||
+      s.world.release.spin.norm() > 1e4)
+    fail("release", "position within 100 m, velocity within 100 m/s and spin within 1e4 rad/s");
   const Perturbations& P = s.perturbations;
   for (const auto& [v, name] : {std::pair{P.lateral_velocity_std, "lateral_velocity_std"},
                                 {P.release_position_std, "release_position_std"},

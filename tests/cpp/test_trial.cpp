@@ -60,6 +60,8 @@ TEST(Scenario, BadFilesAreClearErrors) {
   EXPECT_NE(message("[planner]\nz_step = 1e-300").find("more than 1000 candidates"), std::string::npos);
   EXPECT_NE(message("[planner]\ny_min = 0.0\ny_max = 1.0\ny_step = 1e-300").find("more than 50 lateral rows"),
             std::string::npos);
+  // Loaded before, then rejected by the world at the first trial without the key's name.
+  EXPECT_NE(message("[ball]\nrolling_friction = -1.0").find("ball.rolling_friction"), std::string::npos);
   EXPECT_THROW(load_scenario_file("/nonexistent.toml"), std::invalid_argument);
 }
 
