@@ -159,8 +159,11 @@ void init_hand_model(py::module_& m) {
           "contacts of `fingers` at world `points` (m, 3) with inward `normals` (m, 3).")
       .def(
           "clearance",
-          [](const HandModel& h, const py::handle& q, const py::handle& center, double radius,
+          [](const HandModel& h, const py::handle& q, const py::handle& center, const py::handle& ball_radius,
              const py::handle& touching) {
+            // An infinite radius came back as a gap of -inf.
+            const double radius = py_convert::scalar(ball_radius, "ball_radius");
+            if (!(radius > 0)) throw py::value_error("ball_radius must be positive");
             std::vector<int> t;
             if (touching.is_none())
               for (int f = 0; f < h.n_fingers(); ++f) t.push_back(f);

@@ -119,6 +119,14 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
                                 std::to_string(hand.n_fingers()) + ")");
   for (double a : o.primary_angles_deg)
     if (!std::isfinite(a)) throw std::invalid_argument("primary_angles_deg must be finite");
+  // Catching points far out of reach left the IK without a start ("q0 must have 9 joint
+  // values, got 0" for z_c = 1e154): within 10 m of the palm.
+  if (std::abs(o.x_c) > 10 || std::abs(o.y_c) > 10 || std::abs(o.x2) > 10)
+    throw std::invalid_argument("x_c, y_c and x2 must be within 10 m");
+  for (double v : o.z_c)
+    if (std::abs(v) > 10) throw std::invalid_argument("z_c values must be within 10 m");
+  for (double v : o.y_extra)
+    if (std::abs(v) > 10) throw std::invalid_argument("y_extra values must be within 10 m");
   // The scenario parser's limits, here too: z_c of 10^6 heights planned for ever (and 2 GB).
   if (o.z_c.size() > 1000) throw std::invalid_argument("z_c must hold at most 1000 heights (empty: the default 21)");
   if (o.y_extra.size() > 50) throw std::invalid_argument("y_extra must hold at most 50 lateral rows");

@@ -255,7 +255,7 @@ def test_camera_constructors(data):
     kw, names = mutate(data, dict(eye=(0.3, -1, 0), target=(0.3, 0, 0), up=(0, 0, 1), width=64, height=64,
                                   fov_y=0.7, color=False),
                        dict(eye=array_arg((3,)), target=array_arg((3,)), up=array_arg((3,)), width=size, height=size,
-                            fov_y=number), {"target": ["eye"], "eye": ["target"], "up": ["up"]})
+                            fov_y=number), {"target": ["eye", "up"], "eye": ["target", "up"], "up": ["up"]})
     call("Camera.look_at", nc.Camera.look_at, kw, camera_ok, names=names)
     kw, names = mutate(data, dict(width=64, height=64), dict(width=size, height=size))
     call("Camera.high_speed", nc.Camera.high_speed, kw, camera_ok, names=names)
