@@ -1,5 +1,7 @@
 """Long-run stability: consecutive trials in one process do not grow its memory."""
 
+import mmap
+
 import pytest
 
 from ndacatch import reliability
@@ -9,6 +11,7 @@ from ndacatch import reliability
 TRIALS, EVERY, WARMUP = 300, 25, 100
 MAX_SLOPE = 2000  # bytes per trial
 MAX_GROWTH = 4 * 1024 * 1024  # bytes over the 200 measured trials
+LEAK = 64 * 1024
 
 
 def test_300_trials_in_one_process_do_not_grow_memory():
@@ -23,15 +26,17 @@ def test_the_measure_flags_a_deliberate_leak():
     kept = []
 
     def leaky(i):
-        # 100 kB kept per "trial": more than the heap the real trials above freed, so the
-        # leak cannot hide in reused memory whatever the test order.
-        kept.append(bytearray(b"x" * 100_000))
+        # 64 KiB of fresh pages kept per "trial" (an anonymous mapping, written): a malloc'd
+        # leak can hide for a while in heap that earlier tests freed, these pages cannot.
+        m = mmap.mmap(-1, LEAK)
+        m.write(b"x" * LEAK)
+        kept.append(m)
         return "caught"
 
     r = reliability.measure(leaky, TRIALS, EVERY, WARMUP)
     assert r["slope_bytes_per_trial"] > MAX_SLOPE  # the bound above would fail on this leak
-    assert r["slope_bytes_per_trial"] == pytest.approx(100_000, rel=0.3)
-    assert r["growth_bytes"] > 0.5 * 100_000 * (TRIALS - WARMUP)
+    assert r["slope_bytes_per_trial"] == pytest.approx(LEAK, rel=0.1)
+    assert r["growth_bytes"] > 0.9 * LEAK * (TRIALS - WARMUP)
     assert r["outcomes"] == {"caught": TRIALS}
 
 
