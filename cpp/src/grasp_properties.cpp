@@ -18,6 +18,10 @@ void check_grasp_pair(const Eigen::Ref<const Eigen::MatrixXd>& G,
   if (J.rows() != G.cols())
     throw std::invalid_argument(std::string(j_name) + " must have as many rows as G has columns (" +
                                 std::to_string(G.cols()) + "), got " + check::dims(J));
+  // Products of entries near 1e154 overflow (manipulability's Gram matrices returned NaN).
+  for (const auto* M : {&G, &J})
+    if (M->cwiseAbs().maxCoeff() > kMaxAnalysisEntry)
+      throw std::invalid_argument(std::string(M == &G ? "G" : j_name) + " entries must be at most 1e100 in magnitude");
   // The analysis returns dense square null-space bases: G of 111111 x 9 asked for a
   // 111111 x 111111 one (std::bad_alloc, or the OOM killer where memory is overcommitted).
   for (const Eigen::Index d : {G.rows(), G.cols(), J.cols()})

@@ -94,6 +94,8 @@ Manipulability manipulability(const Eigen::Ref<const Eigen::MatrixXd>& G,
     m.axes.col(i) = eig.eigenvectors().col(k);
   }
   m.sigma = m.eigenvalues(n_v - 1);
+  if (!m.eigenvalues.allFinite() || !m.axes.allFinite())  // never a silent NaN
+    throw std::invalid_argument("manipulability is not finite for this G and J (badly scaled input)");
   return m;
 }
 

@@ -133,4 +133,7 @@ TEST(GraspProperties, OversizedInputIsAClearErrorNotAnAllocation) {
   }
   EXPECT_THROW(manipulability(Eigen::MatrixXd::Zero(6, 3), Eigen::MatrixXd::Zero(3, kMaxAnalysisSize + 1)),
                std::invalid_argument);
+  // Entries of 5.5e153 made manipulability's sigma NaN.
+  EXPECT_THROW(manipulability(Eigen::MatrixXd::Constant(6, 9, 5.5e153), Eigen::MatrixXd::Identity(9, 9)),
+               std::invalid_argument);
 }

@@ -10,6 +10,7 @@ constexpr double kDefaultRtol = 1e-9;
 // Largest side of G or J the analyses accept: their null-space bases are dense and square in
 // each side (4096^2 doubles = 134 MB), and the SVDs cubic in it.
 constexpr Eigen::Index kMaxAnalysisSize = 4096;
+constexpr double kMaxAnalysisEntry = 1e100;  // largest |entry| of G or J
 
 struct GraspAnalysis {
   int n_v = 0;  // object twist dimension (rows of G)
