@@ -178,6 +178,14 @@ HandModel HandModel::from_urdf_file(const std::string& path) {
 
 HandModel HandModel::from_urdf_string(const std::string& xml) {
   const urdf::ModelInterfaceSharedPtr model = parse_reporting_errors(xml);
+  // A loop makes urdfdom's child_links a shared_ptr cycle that never frees (LeakSanitizer
+  // found it): break every link's child list when done, on success or error.
+  struct BreakCycles {
+    const urdf::ModelInterfaceSharedPtr& m;
+    ~BreakCycles() {
+      for (auto& [name, link] : m->links_) link->child_links.clear();
+    }
+  } break_cycles{model};
   HandModel hand;
   hand.name_ = model->getName();
 
