@@ -100,6 +100,7 @@ Q = HAND.mid_range()
     (lambda: nc.analyze_grasp(np.zeros((111111, 9)), np.eye(9)), ValueError, "at most 4096 rows and columns"),
     (lambda: nc.Camera.look_at((0, -1, 0), (0, 0, 0), fov_y=5e-324), ValueError, "fov_y must be in"),  # was "fx ... inf"
     (lambda: HAND.clearance(Q, [0.07, 0, 0], float("inf")), ValueError, "ball_radius must be finite"),  # was -inf
+    (lambda: HAND.fingertip_ik("finger2", [7.5e306] * 3, [0, -0.6, -0.8]), ValueError, "contact_point is unreachable"),
     (lambda: nc.plan_catch_grasps(HAND, z_c=[1.34e154]), ValueError, "within 10 m"),  # was "q0 must have 9 ..."
     (lambda: nc.plan_catch_grasps(HAND, z_c=np.zeros(1001)), ValueError, "at most 1000 heights"),
 ])
