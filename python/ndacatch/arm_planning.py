@@ -143,10 +143,19 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
         raise TypeError("arm_hand must be an ndacatch.ArmHand (or a Hand with arm joints)")
     if arm_hand.n_arm_joints == 0:
         raise ValueError("arm_hand has no arm joints: use plan_catch_grasps for a fixed hand")
-    ball = np.asarray(ball_center, dtype=float)
+    try:
+        raw = np.asarray(ball_center)
+        if raw.dtype.kind not in "iuf":  # no complex, bool, string or object values
+            raise TypeError(f"of dtype {raw.dtype}")
+        ball = raw.astype(float)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"ball_center must be 3 finite real numbers: {err}") from None
     if ball.shape != (3,) or not np.all(np.isfinite(ball)):
         raise ValueError(f"ball_center must be 3 finite numbers, got shape {ball.shape}")
-    if objective not in ("hand", "arm_hand"):
+    if isinstance(require, (str, bytes)) or not isinstance(require, (list, tuple)) or \
+            not all(isinstance(p, str) for p in require):
+        raise TypeError("require must be a list of property names")
+    if not isinstance(objective, str) or objective not in ("hand", "arm_hand"):
         raise ValueError(f"objective must be 'hand' or 'arm_hand', got {objective!r}")
     unknown = [p for p in require if p not in PROPERTIES]
     if unknown:

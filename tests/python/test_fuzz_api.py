@@ -430,3 +430,74 @@ def test_plan_from_dict_and_load(data, tmp_path_factory):
     # Documented: Plan.load raises ValueError for a file it cannot read as a plan.
     call("Plan.load", nc.Plan.load, dict(path=path), lambda p: None, errors=(ValueError,),
          names=("cannot read a plan",))
+
+
+# ------------------------------------------------------------------ the hand on an arm (issue 7)
+ARM_HAND = nc.ArmHand.default()
+QA = st.one_of(array_arg((3,), 0.1), array_arg((3,)))
+
+
+def _set_arm_q(value):
+    ARM_HAND.arm_q = value
+    return ARM_HAND.arm_q
+
+
+@FUZZ
+@given(st.data())
+def test_arm_hand_kinematics(data):
+    ARM_HAND.arm_q = np.zeros(3)
+    call("ArmHand.arm_q", _set_arm_q, dict(value=data.draw(QA, label="arm_q")), shaped(3),
+         names=("arm_q", "q_a", "incompatible"))
+    fingers = st.one_of(st.lists(FINGER, max_size=4), JUNK)
+    for method in ("arm_jacobian", "arm_hand_jacobian"):
+        kw, names = mutate(data, dict(q=Q, fingers=[0, 1, 2], points=PTS + [0.07, 0, 0], normals=NRM, models=HF),
+                           dict(q=QS, fingers=fingers, points=array_arg((3, 3)), normals=array_arg((3, 3)),
+                                models=MODELS),
+                           {"fingers": ["finger"], "models": ["contact model"], "points": ["contact point", "normals"],
+                            "normals": ["contact point", "normal"]})
+        call(f"ArmHand.{method}", getattr(ARM_HAND, method), kw, shaped(), names=names)
+
+
+@FUZZ
+@given(st.data())
+def test_arm_hand_loaders(data):
+    arm = nc.NDA_ARM_URDF.read_text()
+    hand = nc.NDA_HAND_URDF.read_text()
+    cut = data.draw(st.integers(0, len(arm)), label="cut")
+    junk = data.draw(st.one_of(st.text(max_size=40), st.sampled_from(["<robot>", "</robot>", "<robot name='x'/>"])),
+                     label="junk")
+    for target, fn, kw in [
+        ("compose_urdf", nc.compose_urdf, dict(arm_xml=arm[:cut] + junk, hand_xml=hand)),
+        ("ArmHand.from_urdf_string", nc.ArmHand.from_urdf_string, dict(xml=arm[:cut] + junk, hand_xml=hand)),
+        ("ArmHand.from_urdf_string(hand)", nc.ArmHand.from_urdf_string, dict(xml=arm, hand_xml=hand[:cut] + junk)),
+    ]:
+        call(target, fn, kw, lambda r: None, names=("urdf", "robot", "arm", "link", "joint", "xml", "malformed"))
+
+
+@FUZZ
+@given(st.data())
+def test_plan_arm_hand_grasp(data):
+    kw, names = mutate(data, dict(ball_center=(0.07, 0.0, 0.0), model="hard_finger", max_evaluations=3),
+                       dict(ball_center=array_arg((3,), 0.1), model=MODELS, max_evaluations=integer,
+                            objective=st.one_of(st.sampled_from(["hand", "arm_hand", "x"]), JUNK),
+                            require=st.one_of(st.lists(st.sampled_from(["not_defective", "graceful"]), max_size=2),
+                                              JUNK)),
+                       {"model": ["contact model"], "ball_center": ["ball_center", "finite"],
+                        "max_evaluations": ["max_evaluations"], "objective": ["objective"],
+                        "require": ["properties", "require", "iterable"]})
+    kw.setdefault("max_evaluations", 3)
+    call("plan_arm_hand_grasp", lambda **k: nc.plan_arm_hand_grasp(ARM_HAND, **k), kw, lambda r: None, names=names)
+
+
+ARM_WORLD = nc.World(ARM_HAND)
+
+
+@FUZZ
+@given(st.data())
+def test_arm_world_methods(data):
+    ARM_WORLD.reset()
+    for method in ("set_arm_targets", "set_arm_state"):
+        value = data.draw(QA, label=method)
+        call(f"World.{method}", getattr(ARM_WORLD, method), dict(arm_q=value),
+             lambda r: (ARM_WORLD.step(3), finite([ARM_WORLD.arm_q, ARM_WORLD.arm_qd])),
+             names=("arm_q", "q_a", "incompatible"))
