@@ -424,33 +424,31 @@ void World::sync_arm() {
   hand_.set_arm_q(arm_q().cwiseMax(L.col(0)).cwiseMin(L.col(1)));
 }
 
-void World::set_arm_state(const Eigen::VectorXd& q_a) {
-  hand_.set_arm_q(q_a);  // checks size, NaN and limits
-  btMultiBody& mb = *bt_->hand;
-  for (int k = 0; k < hand_.n_arm_joints(); ++k) {
-    mb.setJointPos(arm_link_[k], q_a(k));
-    mb.setJointVel(arm_link_[k], 0.0);
+namespace {
+// Teleport joints to `q` at rest, and move the colliders with the links now
+// rather than at the next step.
+void place_joints(btMultiBody& mb, const std::vector<int>& links, const Eigen::VectorXd& q) {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    mb.setJointPos(links[i], q(i));
+    mb.setJointVel(links[i], 0.0);
   }
-  arm_reference_.reset(q_a);
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   mb.forwardKinematics(scratch_q, scratch_m);
   mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 }
+}  // namespace
+
+void World::set_arm_state(const Eigen::VectorXd& q_a) {
+  hand_.set_arm_q(q_a);  // checks size, NaN and limits
+  place_joints(*bt_->hand, arm_link_, q_a);
+  arm_reference_.reset(q_a);
+}
 
 void World::set_hand_state(const Eigen::VectorXd& q) {
   hand_.check_q(q, "q");
-  btMultiBody& mb = *bt_->hand;
-  for (int j = 0; j < hand_.n_joints(); ++j) {
-    mb.setJointPos(joint_link_[j], q(j));
-    mb.setJointVel(joint_link_[j], 0.0);
-  }
+  place_joints(*bt_->hand, joint_link_, q);
   reference_.reset(q);
-  // Move the colliders with the links now rather than at the next step.
-  btAlignedObjectArray<btQuaternion> scratch_q;
-  btAlignedObjectArray<btVector3> scratch_m;
-  mb.forwardKinematics(scratch_q, scratch_m);
-  mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 }
 
 std::vector<WorldContact> World::contacts() const {

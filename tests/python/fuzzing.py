@@ -14,6 +14,7 @@ import warnings
 from collections import Counter
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
@@ -49,6 +50,20 @@ class hang_guard:
 
     def __exit__(self, *exc):
         faulthandler.cancel_dump_traceback_later()
+
+
+@pytest.fixture(autouse=True, scope="module")
+def fuzz_report():
+    """Imported by each fuzz module: writes the per-target counts when the module is done."""
+    yield
+    write_report()
+
+
+@pytest.fixture(autouse=True)
+def fuzz_hang_guard():
+    """Imported by each fuzz module: every test runs under the hang guard."""
+    with hang_guard():
+        yield
 
 
 # ------------------------------------------------------------------ values

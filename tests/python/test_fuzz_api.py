@@ -14,8 +14,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import ndacatch as nc
-from fuzzing import (FUZZ, JUNK, array_arg, call, finite, hang_guard, integer, mutate, name, number,
-                     write_report)
+from fuzzing import (FUZZ, JUNK, array_arg, call, finite, fuzz_hang_guard, fuzz_report, integer,  # noqa: F401
+                     mutate, name, number)
 
 HAND = nc.Hand.nda()
 Q = HAND.mid_range()
@@ -29,17 +29,6 @@ MODELS = st.one_of(st.sampled_from(list(nc.ContactModel.__members__.values())),
                    st.sampled_from(["hard_finger", "soft_finger", "frictionless", "sticky", "HARD_FINGER"]),
                    st.lists(st.sampled_from([HF, "soft_finger", None, 3]), max_size=4), JUNK)
 
-
-@pytest.fixture(autouse=True, scope="module")
-def _report():
-    yield
-    write_report()
-
-
-@pytest.fixture(autouse=True)
-def _guard():
-    with hang_guard():
-        yield
 
 
 def shaped(*shape):

@@ -16,24 +16,13 @@ from hypothesis import strategies as st
 
 import ndacatch as nc
 from ndacatch import _core, catching
-from fuzzing import COUNTS, FUZZ, finite, hang_guard, write_report
+from fuzzing import COUNTS, FUZZ, finite, fuzz_hang_guard, fuzz_report  # noqa: F401 (autouse fixtures)
 
 SCENARIOS = {p.name: p.read_bytes() for p in sorted(catching.SCENARIO_DIR.glob("*.toml"))}
 URDF = nc.NDA_HAND_URDF.read_bytes()
 PAPER = nc.load_scenario()
 PAPER_KEY = catching._planner_key(PAPER)
 
-
-@pytest.fixture(autouse=True, scope="module")
-def _report():
-    yield
-    write_report()
-
-
-@pytest.fixture(autouse=True)
-def _guard():
-    with hang_guard():
-        yield
 
 
 @st.composite
