@@ -115,12 +115,25 @@ double inertia_beyond(const HandModel& hand, const std::vector<Eigen::Isometry3d
   return I;
 }
 
-Eigen::VectorXd effective_joint_inertia(const HandModel& hand, const Eigen::VectorXd& q) {
-  const auto T = hand.link_poses(q);
-  Eigen::VectorXd I(hand.n_joints());
-  for (int j = 0; j < hand.n_joints(); ++j)
-    I(j) = inertia_beyond(hand, T, hand.joints()[j].link, hand.joints()[j].prismatic);
-  return I;
+// One tick of the servo law for a group of joints (the fingers, or the arm):
+// tau = I (w^2 e + 2 zeta w de + qdd_ref), I the joint's inertia at the
+// current pose; prismatic joints also carry their load's weight
+// (feed-forward), as a real stage's current loop does.
+void servo(btMultiBody& mb, JointReference& ref, const std::vector<int>& links, const std::vector<HandJoint>& joints,
+           const HandModel& hand, const std::vector<Eigen::Isometry3d>& T, const WorldOptions& o) {
+  const double w = 2.0 * M_PI * o.servo.bandwidth_hz, zeta = o.servo.damping_ratio;
+  const Eigen::VectorXd qd_before = ref.velocity();
+  ref.step(o.dt);
+  for (std::size_t j = 0; j < links.size(); ++j) {
+    const int jl = joints[j].link, bl = links[j];
+    const double I = inertia_beyond(hand, T, jl, joints[j].prismatic);
+    const double e = ref.position()(j) - mb.getJointPos(bl);
+    const double de = ref.velocity()(j) - mb.getJointVel(bl);
+    const double qdd_ref = (ref.velocity()(j) - qd_before(j)) / o.dt;
+    double tau = I * (w * w * e + 2.0 * zeta * w * de + qdd_ref);
+    if (joints[j].prismatic) tau -= I * o.gravity.dot(T[jl].linear() * hand.links()[jl].axis);
+    mb.addJointTorque(bl, std::clamp(tau, -joints[j].effort, joints[j].effort));
+  }
 }
 
 }  // namespace
@@ -242,7 +255,6 @@ void World::build() {
     w.addMultiBodyConstraint(limit.get());
     bt_->constraints.push_back(std::move(limit));
   }
-  joint_inertia_ = Eigen::VectorXd::Zero(hand_.n_joints());  // set every step
   Eigen::VectorXd a_max(hand_.n_joints());
   for (const auto& F : hand_.fingers())
     for (std::size_t k = 0; k < F.joints.size(); ++k)
@@ -312,40 +324,13 @@ void World::reset() {
 void World::step(int n) {
   if (n < 0) throw std::invalid_argument("step count must be >= 0");
   btMultiBody& mb = *bt_->hand;
-  const double w = 2.0 * M_PI * options_.servo.bandwidth_hz, zeta = options_.servo.damping_ratio;
-  const auto& joints = hand_.joints();
   for (int s = 0; s < n; ++s) {
     // The inertia about a joint changes several-fold as a finger curls;
     // gains from a stale value would make the explicit servo ring or diverge.
-    joint_inertia_ = effective_joint_inertia(hand_, q());
-    const Eigen::VectorXd qd_before = reference_.velocity();
-    reference_.step(options_.dt);
-    const Eigen::VectorXd qdd_ref = (reference_.velocity() - qd_before) / options_.dt;
-    for (int j = 0; j < hand_.n_joints(); ++j) {
-      const int bl = joint_link_[j];
-      const double e = reference_.position()(j) - mb.getJointPos(bl);
-      const double de = reference_.velocity()(j) - mb.getJointVel(bl);
-      const double tau = joint_inertia_(j) * (w * w * e + 2.0 * zeta * w * de + qdd_ref(j));
-      mb.addJointTorque(bl, std::clamp(tau, -joints[j].effort, joints[j].effort));
-    }
-    if (hand_.n_arm_joints() > 0) {
-      // The same servo law for the arm; prismatic stages also carry their
-      // load's weight (feed-forward), as a real stage's current loop does.
-      const auto T = hand_.link_poses(q());
-      const Eigen::VectorXd ad_before = arm_reference_.velocity();
-      arm_reference_.step(options_.dt);
-      const auto& arm = hand_.arm_joints();
-      for (int k = 0; k < hand_.n_arm_joints(); ++k) {
-        const int jl = arm[k].link, bl = arm_link_[k];
-        const double I = inertia_beyond(hand_, T, jl, arm[k].prismatic);
-        const double e = arm_reference_.position()(k) - mb.getJointPos(bl);
-        const double de = arm_reference_.velocity()(k) - mb.getJointVel(bl);
-        const double add = (arm_reference_.velocity()(k) - ad_before(k)) / options_.dt;
-        double f = I * (w * w * e + 2.0 * zeta * w * de + add);
-        if (arm[k].prismatic) f -= I * options_.gravity.dot(T[jl].linear() * hand_.links()[jl].axis);
-        mb.addJointTorque(bl, std::clamp(f, -arm[k].effort, arm[k].effort));
-      }
-    }
+    // One set of link poses serves both groups.
+    const auto T = hand_.link_poses(q());
+    servo(mb, reference_, joint_link_, hand_.joints(), hand_, T, options_);
+    if (hand_.n_arm_joints() > 0) servo(mb, arm_reference_, arm_link_, hand_.arm_joints(), hand_, T, options_);
     bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step; clears the torques
     sync_arm();
     resolve_table();

@@ -126,8 +126,6 @@ class World {
   JointReference reference_, arm_reference_;
   std::vector<int> joint_link_;  // bullet link index of each hand joint
   std::vector<int> arm_link_;    // bullet link index of each arm joint
-  Eigen::VectorXd joint_inertia_;  // effective inertia about each joint axis (kg m^2)
-  Eigen::VectorXd arm_inertia_;    // ... and each arm joint (kg or kg m^2)
   long steps_ = 0;
   bool bounced_ = false;  // the first table impact happened
 };
