@@ -227,25 +227,25 @@ CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options
 
     // COBYLA is local: start it from the primary grasp and from the previous
     // candidate's optimum (neighbouring heights have similar optima), keep the better.
-    Eigen::VectorXd best = Eigen::VectorXd::Zero(n);
+    // The best evaluation is kept as it was compared: evaluating its x again
+    // after the other start could land on another IK solution (the warm start moved).
+    bool found = false;
+    Evaluation opt_eval;
     if (bound > 0) {
       std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
       if (previous_best.size() == n && previous_best.norm() > 0) starts.push_back(previous_best);
-      double best_sigma = -INFINITY;
       for (const auto& x0 : starts) {
-        const Eigen::VectorXd x = run_cobyla(problem, x0, bound, o.max_evaluations);
-        const Evaluation& e = problem.evaluate(x);
-        if (e.violation <= 0 && e.sigma > best_sigma) {
-          best_sigma = e.sigma;
-          best = x;
+        const Evaluation& e = problem.evaluate(run_cobyla(problem, x0, bound, o.max_evaluations));
+        if (e.violation <= 0 && (!found || e.sigma > opt_eval.sigma)) {
+          opt_eval = e;
+          found = true;
         }
       }
     }
-    Evaluation opt_eval = problem.evaluate(best);
+    if (!found) opt_eval = problem.evaluate(Eigen::VectorXd::Zero(n));
     // The optimum must be feasible and no worse than the primary grasp.
     if (c.primary_feasible && (opt_eval.violation > 0 || opt_eval.sigma < primary.sigma)) opt_eval = primary;
     c.feasible = opt_eval.violation <= 0;
-    if (!c.feasible && c.reason.empty()) c.reason = opt_eval.reason;
     if (c.feasible && c.primary_feasible) c.reason.clear();
     if (c.feasible) {
       fill(c, opt_eval);
