@@ -4,6 +4,7 @@
 #include "ndacatch/fingertip_ik.hpp"
 #include "ndacatch/hand_collision.hpp"
 #include "ndacatch/hand_model.hpp"
+#include "ndacatch/jacobian.hpp"
 
 namespace py = pybind11;
 using namespace ndacatch;
@@ -208,9 +209,9 @@ void init_hand_model(py::module_& m) {
              const py::handle& normals, const py::handle& models) {
             const auto cs = contacts_arg(h, fingers, points, normals, models);
             const Eigen::VectorXd qv = q_arg(h, q);
-            Eigen::MatrixXd J(h.hand_jacobian(qv, cs).rows(), h.n_joints() + h.n_arm_joints());
-            J << h.hand_jacobian(qv, cs), h.arm_jacobian(qv, cs);
-            return J;
+            const Eigen::MatrixXd J_hand = h.hand_jacobian(qv, cs);
+            if (h.n_arm_joints() == 0) return J_hand;  // a hand alone: J_AHO is J_HO
+            return ndacatch::arm_hand_jacobian(J_hand, h.arm_jacobian(qv, cs));
           },
           py::arg("q"), py::arg("fingers"), py::arg("points"), py::arg("normals"),
           py::arg("models") = ContactModel::HardFinger,

@@ -164,17 +164,32 @@ std::string finger_name_of(const std::string& tip) {
   return tip;
 }
 
-}  // namespace
-
-HandModel HandModel::from_urdf_file(const std::string& path) {
+std::string read_urdf_text(const std::string& path) {
   // A directory opens as a stream on Linux and reads as empty ("Error document empty").
   if (std::filesystem::is_directory(path)) throw std::invalid_argument("cannot read URDF file '" + path + "': is a directory");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read URDF file '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  return from_urdf_string(ss.str());
+  return ss.str();
 }
+
+// The contact rows of `contacts` (seed 001's l), after checking them.
+int checked_rows(const std::vector<FingerContact>& contacts, int n_fingers) {
+  int l = 0;
+  for (const auto& c : contacts) {
+    if (c.finger < 0 || c.finger >= n_fingers)
+      throw std::invalid_argument("contact finger index " + std::to_string(c.finger) + " out of range");
+    if (!c.point.allFinite() || !c.normal.allFinite())
+      throw std::invalid_argument("contact point or normal contains NaN or infinite values");
+    l += contact_rows(c.model);
+  }
+  return l;
+}
+
+}  // namespace
+
+HandModel HandModel::from_urdf_file(const std::string& path) { return from_urdf_string(read_urdf_text(path)); }
 
 HandModel HandModel::from_urdf_string(const std::string& xml) {
   const urdf::ModelInterfaceSharedPtr model = parse_reporting_errors(xml);
@@ -471,14 +486,7 @@ Eigen::Vector3d HandModel::fingertip_center(const Eigen::Ref<const Eigen::Vector
 Eigen::MatrixXd HandModel::hand_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const std::vector<FingerContact>& contacts) const {
   const auto T = link_poses(q);
-  int l = 0;
-  for (const auto& c : contacts) {
-    if (c.finger < 0 || c.finger >= n_fingers())
-      throw std::invalid_argument("contact finger index " + std::to_string(c.finger) + " out of range");
-    if (!c.point.allFinite() || !c.normal.allFinite())
-      throw std::invalid_argument("contact point or normal contains NaN or infinite values");
-    l += contact_rows(c.model);
-  }
+  const int l = checked_rows(contacts, n_fingers());
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(l, n_joints());
   int row = 0;
   for (const auto& c : contacts) {
@@ -501,9 +509,9 @@ Eigen::MatrixXd HandModel::hand_jacobian(const Eigen::Ref<const Eigen::VectorXd>
 
 Eigen::MatrixXd HandModel::arm_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
                                         const std::vector<FingerContact>& contacts) const {
-  const Eigen::MatrixXd J_hand = hand_jacobian(q, contacts);  // checks the contacts
+  const int l = checked_rows(contacts, n_fingers());
   const auto T = link_poses(q);
-  Eigen::MatrixXd J(J_hand.rows(), n_arm_joints());
+  Eigen::MatrixXd J(l, n_arm_joints());
   Eigen::Matrix3Xd Jp(3, n_arm_joints()), Jw(3, n_arm_joints());
   int row = 0;
   for (const auto& c : contacts) {
@@ -527,14 +535,7 @@ Eigen::MatrixXd HandModel::arm_jacobian(const Eigen::Ref<const Eigen::VectorXd>&
 }
 
 HandModel HandModel::from_arm_and_hand_files(const std::string& arm_path, const std::string& hand_path) {
-  auto read = [](const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::invalid_argument("cannot read URDF file '" + path + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  return from_urdf_string(compose_urdf(read(arm_path), read(hand_path)));
+  return from_urdf_string(compose_urdf(read_urdf_text(arm_path), read_urdf_text(hand_path)));
 }
 
 std::string compose_urdf(const std::string& arm_xml, const std::string& hand_xml) {

@@ -25,9 +25,11 @@ const char* phase_name(Phase p) {
 PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
                                  bool predictive, bool arm)
     : plan_(plan), hand_(hand), s_(settings), predictive_(predictive || arm), arm_(arm) {
-  bool any = false;
-  for (const auto& c : plan.candidates) any |= c.feasible;
-  if (!any) throw std::invalid_argument("the plan has no feasible catching candidate");
+  bool any = false;  // paper mode picks only on the y_c row
+  for (const auto& c : plan.candidates) any |= c.feasible && (predictive_ || c.y_c == plan.options.y_c);
+  if (!any)
+    throw std::invalid_argument(predictive_ ? "the plan has no feasible catching candidate"
+                                            : "the plan has no feasible catching candidate on the y_c row");
   if (plan.q_standby.size() != hand.n_joints()) throw std::invalid_argument("the plan does not fit the hand");
   arm_home_ = hand.arm_q();
   if (arm_) {

@@ -287,10 +287,13 @@ PlannerOptions planner_options(const Scenario& s) {
   return o;
 }
 
-Scenario load_scenario_string(const std::string& text, const std::string& source) {
+namespace {
+// A TOML syntax error as invalid_argument naming the source, line and column.
+template <class Parse>
+Scenario parse_reporting_position(Parse&& parse, const std::string& source) {
   toml::table root;
   try {
-    root = toml::parse(text, source);
+    root = parse();
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
     throw std::invalid_argument("scenario: " + source + ":" + std::to_string(where.line) + ":" +
@@ -298,17 +301,14 @@ Scenario load_scenario_string(const std::string& text, const std::string& source
   }
   return from_table(root);
 }
+}  // namespace
+
+Scenario load_scenario_string(const std::string& text, const std::string& source) {
+  return parse_reporting_position([&] { return toml::parse(text, source); }, source);
+}
 
 Scenario load_scenario_file(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw std::invalid_argument("scenario: " + path + ":" + std::to_string(where.line) + ":" +
-                                std::to_string(where.column) + ": " + std::string(e.description()));
-  }
-  return from_table(root);
+  return parse_reporting_position([&] { return toml::parse_file(path); }, path);
 }
 
 }  // namespace ndacatch

@@ -144,7 +144,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
   if (with_arm && hand.n_arm_joints() == 0)
     throw std::invalid_argument("mode \"arm\" needs a hand on an arm (an ArmHand), this hand has no arm joints");
   World world(hand, wo);
-  HandModel live = hand;  // the kinematics with the simulated arm's coordinates
+  HandModel shown_hand = hand;  // the hand as the cameras see it (the pose cache may lag the arm)
   // The seed's camera; the predictive mode adds the second of a stereo pair.
   std::vector<Eye> eyes;
   eyes.emplace_back(Camera::high_speed_default(sc.camera.width, sc.camera.height), sc.world.ball.radius, predictive);
@@ -204,10 +204,10 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
     t0 = Clock::now();
     const Eigen::Vector3d ball = world.ball_position();
     const Eigen::VectorXd q_now = world.q(), arm_now = world.arm_q();
-    pose << q_now, arm_now;
+    pose << q_now, world.hand().arm_q();  // the model's arm_q: the simulated one, within the limits
     const Eigen::VectorXd& shown = pose_cache.update(pose);
-    if (n_arm > 0) live.set_arm_q(shown.tail(n_arm).cwiseMax(arm_limits.col(0)).cwiseMin(arm_limits.col(1)));
-    const Scene scene = make_scene(live, shown.head(hand.n_joints()), ball, world.ball_velocity(), wo, {}, occluders,
+    if (n_arm > 0) shown_hand.set_arm_q(shown.tail(n_arm));
+    const Scene scene = make_scene(shown_hand, shown.head(hand.n_joints()), ball, world.ball_velocity(), wo, {}, occluders,
                                    pose_cache.moving());
     for (Eye& e : eyes) e.renderer.render(scene, e.image.data(), e.image.size(), ro);
     if (opt.time_stages) r.times.render.push_back(us_since(t0));
@@ -258,7 +258,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
       r.log.ball_measured.row(tick) = obs.found ? Eigen::RowVector3d(obs.position.transpose())
                                                 : Eigen::RowVector3d::Constant(NAN);
       r.log.confidence(tick) = m.confidence;
-      r.log.q.row(tick) = world.q().transpose();
+      r.log.q.row(tick) = q_now.transpose();
       r.log.q_target.row(tick) = world.reference().target().transpose();
       if (n_arm > 0) {
         r.log.arm_q.row(tick) = arm_now.transpose();
@@ -309,7 +309,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
       if (!late_on_arrival) {
         const Eigen::VectorXd& a = controller.preshape();
         const Eigen::VectorXd& b = plan.candidates[controller.events().candidate].q_goal;
-        const Eigen::VectorXd q = world.q();
+        const Eigen::VectorXd& q = q_now;
         for (Eigen::Index j = 0; j < q.size(); ++j)
           late_on_arrival |= q(j) < std::min(a(j), b(j)) - 0.1 || q(j) > std::max(a(j), b(j)) + 0.1;
       }
@@ -328,7 +328,7 @@ TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan
         r.catch_point = ball;
         if (thumb && fingers.size() >= 2) {
           r.outcome = "caught";
-          r.sigma_achieved = achieved_sigma(live, world.q(), ball, contacts);
+          r.sigma_achieved = achieved_sigma(world.hand(), q_now, ball, contacts);
         } else {
           r.outcome = fingers.empty() ? "bounced_off" : "dropped";
           r.detail = "not held by two fingers with the thumb at t_contact + hold_time";

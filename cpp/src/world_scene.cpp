@@ -17,6 +17,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
   int id = 10;
   for (std::size_t l = 0; l < links.size(); ++l) {
     const double gray = links[l].finger < 0 ? colors.palm : colors.hand;
+    const bool moves = hand_moving && (links[l].finger >= 0 || hand.n_arm_joints() > 0);  // the palm moves on an arm
     for (const auto& p : links[l].collisions) {
       const Eigen::Isometry3d P = T[l] * p.origin;
       switch (p.kind) {
@@ -26,7 +27,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           sp.radius = p.radius;
           sp.color = Eigen::Vector3d::Constant(gray);
           sp.id = id++;
-          sp.dynamic = hand_moving;
+          sp.dynamic = moves;
           s.spheres.push_back(sp);
           break;
         }
@@ -38,7 +39,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           c.radius = p.radius;
           c.color = Eigen::Vector3d::Constant(gray);
           c.id = id++;
-          c.dynamic = hand_moving;
+          c.dynamic = moves;
           s.capsules.push_back(c);
           break;
         }
@@ -48,7 +49,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           b.size = p.size;
           b.color = Eigen::Vector3d::Constant(gray);
           b.id = id++;
-          b.dynamic = hand_moving && (links[l].finger >= 0 || hand.n_arm_joints() > 0);  // the palm moves on an arm
+          b.dynamic = moves;
           s.boxes.push_back(b);
           break;
         }

@@ -69,8 +69,8 @@ struct FingerContact {
 class HandModel {
  public:
   // Throws std::invalid_argument naming the problem: unparsable XML, a missing
-  // link, a loop, a joint that is neither revolute nor fixed, a finger without
-  // a fingertip sphere, no fingers, missing limits.
+  // link, a loop, a joint that is neither revolute, prismatic nor fixed, a
+  // finger without a fingertip sphere, no fingers, missing limits.
   static HandModel from_urdf_string(const std::string& xml);
   static HandModel from_urdf_file(const std::string& path);
   // A hand on an arm: the arm's URDF ends in a fixed joint whose child is the
