@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ndacatch._core import ContactModel, Hand, grasp_matrix
-from ndacatch.planning import Candidate, plan_catch_grasps
+from ndacatch.planning import Candidate, contact_model, plan_catch_grasps
 from ndacatch.report import grasp_report
 
 # What the AHO system must have for a grasp to count (names of GraspAnalysis fields;
@@ -59,14 +59,6 @@ class ArmHandGrasp:
         return m["sigma"] if m["defined"] else math.nan
 
 
-def _model(model) -> ContactModel:
-    if isinstance(model, ContactModel):
-        return model
-    if isinstance(model, str) and model.upper() in ContactModel.__members__:
-        return ContactModel.__members__[model.upper()]
-    raise ValueError(f"unknown contact model {model!r} (expected frictionless, hard_finger or soft_finger)")
-
-
 def _has(report: dict, prop: str) -> bool:
     if prop.startswith("not_"):
         return not report["arm_hand"][prop[4:]]
@@ -75,7 +67,7 @@ def _has(report: dict, prop: str) -> bool:
 
 def analyze_planned_grasp(hand: Hand, grasp: Candidate, model) -> dict:
     """HO and AHO analysis (grasp_report) of a planned grasp at the hand's current arm_q."""
-    model = _model(model)
+    model = contact_model(model)
     fingers = list(range(len(grasp.contact_points)))
     G = grasp_matrix(grasp.contact_points, grasp.contact_normals, model, grasp.ball_center)
     J_hand = hand.hand_jacobian(grasp.q_goal, fingers, grasp.contact_points, grasp.contact_normals, model)
@@ -86,7 +78,7 @@ def analyze_planned_grasp(hand: Hand, grasp: Candidate, model) -> dict:
 def _plan_at(hand: Hand, q_arm: np.ndarray, ball: np.ndarray, model: ContactModel, **planner) -> Candidate:
     hand.arm_q = q_arm
     plan = plan_catch_grasps(hand, x_c=float(ball[0]), y_c=float(ball[1]), z_c=[float(ball[2])],
-                             model=model.name.lower(), **planner)
+                             model=model, **planner)
     return plan.candidates[0]
 
 
@@ -162,7 +154,7 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
         raise ValueError(f"unknown properties {unknown}; choose from {PROPERTIES}")
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, (int, np.integer)) or max_evaluations < 1:
         raise ValueError("max_evaluations must be a positive integer")
-    cm = _model(model)
+    cm = contact_model(model)
     lim = arm_hand.arm_joint_limits
     steps0 = np.array([linear_step if t == "prismatic" else angular_step for t in arm_hand.arm_joint_types])
     keep = arm_hand.arm_q.copy()

@@ -22,7 +22,7 @@ from ndacatch import numpy_reference as ref
 
 
 def bench_grasp() -> tuple[np.ndarray, np.ndarray]:
-    """The benchmark grasp (identical to bench/bench_grasp.cpp)."""
+    """The benchmark grasp (identical to the one in bench/bench_core.cpp)."""
     a = 2 * np.pi * np.arange(3) / 3
     P = np.column_stack([np.zeros(3), 0.031 * np.cos(a), 0.031 * np.sin(a)])
     N = -P / np.linalg.norm(P, axis=1, keepdims=True)

@@ -49,7 +49,6 @@ def trial_record(index: int, seed: int) -> dict:
     _test_kill_hook(index)  # after the simulation, before the record leaves the worker
     rec = {"trial": index, "seed": seed, "mode": scenario.mode}
     rec.update(catching.trial_summary(r, scenario))
-    rec["lateral_deviation"] = None if math.isnan(r.lateral_deviation) else float(r.lateral_deviation)
     rec["dropped_frames"] = int(r.dropped_frames)
     rec["perturbations"] = r.draw.to_dict()
     return rec
@@ -300,20 +299,14 @@ def plot_report(out_dir, path=None, bins: int = 8) -> Path:
     path = Path(out_dir) / "report.png" if path is None else Path(path)
     fig, ax = plt.subplots(1, 3, figsize=(13, 3.8), dpi=110)
     modes = sorted({r.get("mode", "paper") for r in records})
-    devs = np.array([abs(r["lateral_deviation"]) for r in records if r["lateral_deviation"] is not None])
-    edges = np.linspace(0, max(devs.max() if devs.size else 0.01, 1e-3), bins + 1)
-    for m in modes:
-        recs = [r for r in records if r.get("mode", "paper") == m and r["lateral_deviation"] is not None]
-        d = np.array([abs(r["lateral_deviation"]) for r in recs])
-        c = np.array([r["outcome"] == "caught" for r in recs])
+    devs = [abs(r["lateral_deviation"]) for r in records if r.get("lateral_deviation") is not None]
+    step = max(max(devs, default=0.01), 1e-3) / bins
+    # The same bins as summary.json's deviation table (deviation_table).
+    for m, rows in deviation_table(records, step).items():
         x, y, lo, hi = [], [], [], []
-        for a, b in zip(edges[:-1], edges[1:]):
-            sel = (d >= a) & (d <= b)
-            if sel.sum() == 0:
-                continue
-            k, n = int(c[sel].sum()), int(sel.sum())
+        for a, k, n in rows:
             w = wilson95(k, n)
-            x.append((a + b) / 2 * 1e3)
+            x.append((a + step / 2) * 1e3)
             y.append(k / n)
             lo.append(max(0.0, k / n - w[0]))
             hi.append(max(0.0, w[1] - k / n))

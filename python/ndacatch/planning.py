@@ -186,6 +186,17 @@ def _floats(v, name: str) -> np.ndarray:
         raise TypeError(f"{name} must be a list of numbers, got {v!r:.60}") from None
 
 
+def contact_model(model):
+    """A ContactModel from itself or its name ('hard_finger', ...); ValueError otherwise."""
+    from ndacatch import ContactModel  # noqa: PLC0415 - avoid an import cycle
+
+    if isinstance(model, str) and model.upper() in ContactModel.__members__:
+        return ContactModel.__members__[model.upper()]
+    if not isinstance(model, ContactModel):
+        raise ValueError(f"unknown contact model {model!r} (expected frictionless, hard_finger or soft_finger)")
+    return model
+
+
 def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: float = 0.031,
                       offset_limit_deg: float = 15.0, model="hard_finger", primary_angles_deg=None,
                       min_clearance: float = 0.0, standby_open_deg: float = 30.0, ball_speed_x: float = -3.0,
@@ -222,11 +233,7 @@ def plan_catch_grasps(hand=None, *, x_c: float = 0.07, z_c=None, ball_radius: fl
         if not np.all(np.isfinite(a)):
             raise ValueError("primary_angles_deg must be finite")
         o.primary_angles_deg = a.tolist()
-    if isinstance(model, str) and model.upper() in ContactModel.__members__:
-        model = ContactModel.__members__[model.upper()]
-    if not isinstance(model, ContactModel):
-        raise ValueError(f"unknown contact model {model!r} (expected frictionless, hard_finger or soft_finger)")
-    o.model = model
+    o.model = contact_model(model)
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, (int, np.integer)) or max_evaluations < 1:
         raise ValueError("max_evaluations must be a positive integer")
     o.max_evaluations = int(max_evaluations)

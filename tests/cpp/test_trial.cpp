@@ -114,14 +114,18 @@ TEST(Trial, DefaultScenarioIsCaughtWithThePlannedGrasp) {
 TEST(Trial, PhaseChangesFollowTheMeasuredCrossings) {
   const TrialResult r = run_trial(paper(), nda(), plan(), 2);
   ASSERT_GT(r.log.t.size(), 10);
-  // The first tick in pre-shape is the tick the measured x crossed line 1.
+  // The first tick in pre-shape is the tick the measured x crossed line 1;
+  // it happens exactly once.
+  int changes = 0;
   for (Eigen::Index i = 1; i < r.log.t.size(); ++i) {
     if (r.log.phase(i) == 1 && r.log.phase(i - 1) == 0) {
+      ++changes;
       EXPECT_LE(r.log.ball_measured(i, 0), 0.33);
       EXPECT_GT(r.log.ball_measured(i - 1, 0), 0.33);
       EXPECT_DOUBLE_EQ(r.log.t(i), r.t_line1);
     }
   }
+  EXPECT_EQ(changes, 1);
 }
 
 TEST(Trial, ConstructedFailuresAreClassified) {
@@ -129,8 +133,7 @@ TEST(Trial, ConstructedFailuresAreClassified) {
   s.world.release.velocity.y() = 0.06 / 0.45;  // about 60 mm out of the plane at the hand
   EXPECT_EQ(run_trial(s, nda(), plan(), 3).outcome, "missed");
   s = paper();
-  s.control.x1 = 0.09;  // the hand starts pre-shaping far too late
-  s.control.x2 = 0.08;
+  s.control.latency_ticks = 100;  // every command reaches the joints 0.1 s late: still at standby on arrival
   EXPECT_EQ(run_trial(s, nda(), plan(), 4).outcome, "late");
   s = paper();
   Occluder wall;  // an obstacle between the camera and the flight from x = 0.12 to 0.4 m

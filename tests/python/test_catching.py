@@ -56,12 +56,13 @@ def test_logs_and_events_are_consistent(paper, trial):
     assert np.median(err) < 0.5e-3 and err.max() < 2e-3
 
 
-def test_summary_keys(paper, trial):
-    d = nc.trial_summary(trial, paper)
-    for k in ("outcome", "sigma_planned", "sigma_achieved", "candidate", "z1", "z2", "t_line1", "t_line2",
-              "t_contact"):
-        assert k in d
-    json.dumps(d)
+def test_summary_carries_the_trial(paper, trial):
+    d = json.loads(json.dumps(nc.trial_summary(trial, paper)))  # JSON-ready
+    assert d["outcome"] == trial.outcome and d["candidate"] == trial.candidate
+    for k in ("sigma_planned", "sigma_achieved", "z1", "z2", "t_line1", "t_line2", "t_contact"):
+        assert d[k] == pytest.approx(getattr(trial, k)), k
+    assert d["catch_point"] == pytest.approx(list(trial.catch_point))
+    assert d["candidate_z_c"] == pytest.approx(nc.catching.scenario_plan(paper).candidates[trial.candidate].z_c)
 
 
 def test_bad_scenarios_are_clear_errors(tmp_path):
@@ -115,9 +116,9 @@ def test_constructed_drop_and_bounce(tmp_path):
     side = nc.load_scenario(nc.catching.SCENARIO_DIR / "predictive.toml").with_mode("paper")
     r = nc.run_trial(side, 6)
     assert r.outcome == "bounced_off" and np.isfinite(r.t_contact) and abs(r.lateral_deviation) > 0.015
-    # Lines moved next to the hand: the ball arrives before the hand has formed its pre-shape.
-    early = _variant(tmp_path, ("x1 = 0.33", "x1 = 0.09"), ("x2 = 0.15", "x2 = 0.08"))
-    assert nc.run_trial(early, 0).outcome == "late"
+    # Commands 0.1 s late: the ball arrives while the hand is still at standby.
+    slow = _variant(tmp_path, ("latency_ticks = 1", "latency_ticks = 100"))
+    assert nc.run_trial(slow, 0).outcome == "late"
 
 
 def test_predictive_mode_catches_what_leaves_the_plane():

@@ -75,7 +75,10 @@ def test_contact_frame_and_rows(data):
         np.testing.assert_allclose(r.T @ r, np.eye(3), atol=1e-9)
     kw, names = mutate(data, dict(model=HF, planar=False), dict(model=MODELS, planar=JUNK),
                        {"model": ["contact model"]})
-    r = call("contact_rows", nc.contact_rows, kw, lambda r: r in (1, 2, 3, 4), names=names)
+    def rows_ok(r):
+        assert r in (1, 2, 3, 4), r
+
+    r = call("contact_rows", nc.contact_rows, kw, rows_ok, names=names)
 
 
 @FUZZ
@@ -385,9 +388,15 @@ def test_run_trial_scene_at_and_summary_with_bad_arguments(data):
     kw, names = mutate(data, dict(scenario=SCENARIO, seed=0), dict(scenario=JUNK, seed=seed), max_changed=1)
     if kw["scenario"] is None and isinstance(kw["seed"], int) and 0 <= kw["seed"] < 2**64:
         kw["seed"] = -1  # None is the documented default scenario: that case is a real trial, run elsewhere
-    call("run_trial", nc.run_trial, kw, lambda r: r.outcome in nc.OUTCOMES,
+    def trial_ok(r):
+        assert r.outcome in nc.OUTCOMES, r.outcome
+
+    call("run_trial", nc.run_trial, kw, trial_ok,
          names=names + ("mode", "incompatible", "integer"))
-    call("trial_summary", nc.trial_summary, dict(result=data.draw(JUNK, label="result")), lambda d: None,
+    def junk_accepted(d):
+        pytest.fail(f"trial_summary accepted junk and returned {d!r}")
+
+    call("trial_summary", nc.trial_summary, dict(result=data.draw(JUNK, label="result")), junk_accepted,
          errors=(ValueError, TypeError, AttributeError), names=("result", "attribute", "int", "float"))
     kw, names = mutate(data, dict(scenario=SCENARIO, hand=HAND, q=Q, ball=(0.3, 0, 0), presentation=False),
                        dict(scenario=JUNK, hand=JUNK, q=QS, ball=array_arg((3,)), presentation=JUNK))
