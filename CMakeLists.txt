@@ -23,7 +23,9 @@ if(NDACATCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(cmake/require.cmake)
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+ndacatch_require(Eigen3_FOUND libeigen3-dev "Eigen 3.4")
 
 # --- math layer: Eigen only -------------------------------------------------
 add_library(ndacatch_core STATIC
@@ -42,12 +44,18 @@ target_compile_options(ndacatch_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # --- kinematics + planning: math, urdfdom, NLopt -----------------------------------
 # Debian's urdfdom config is usable but the plain find_* is enough and robust.
-find_path(URDFDOM_INCLUDE_DIR urdf_parser/urdf_parser.h PATH_SUFFIXES urdfdom REQUIRED)
-find_path(URDFDOM_HEADERS_INCLUDE_DIR urdf_model/model.h PATH_SUFFIXES urdfdom_headers REQUIRED)
-find_library(URDFDOM_MODEL_LIBRARY urdfdom_model REQUIRED)
-find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
-find_path(NLOPT_INCLUDE_DIR nlopt.hpp REQUIRED)
-find_library(NLOPT_CXX_LIBRARY nlopt_cxx REQUIRED)
+find_path(URDFDOM_INCLUDE_DIR urdf_parser/urdf_parser.h PATH_SUFFIXES urdfdom)
+ndacatch_require(URDFDOM_INCLUDE_DIR liburdfdom-dev "urdfdom (urdf_parser/urdf_parser.h)")
+find_path(URDFDOM_HEADERS_INCLUDE_DIR urdf_model/model.h PATH_SUFFIXES urdfdom_headers)
+ndacatch_require(URDFDOM_HEADERS_INCLUDE_DIR liburdfdom-headers-dev "urdfdom_headers (urdf_model/model.h)")
+find_library(URDFDOM_MODEL_LIBRARY urdfdom_model)
+ndacatch_require(URDFDOM_MODEL_LIBRARY liburdfdom-dev "the urdfdom_model library")
+find_library(CONSOLE_BRIDGE_LIBRARY console_bridge)
+ndacatch_require(CONSOLE_BRIDGE_LIBRARY libconsole-bridge-dev "the console_bridge library")
+find_path(NLOPT_INCLUDE_DIR nlopt.hpp)
+ndacatch_require(NLOPT_INCLUDE_DIR libnlopt-cxx-dev "NLopt's C++ header nlopt.hpp")
+find_library(NLOPT_CXX_LIBRARY nlopt_cxx)
+ndacatch_require(NLOPT_CXX_LIBRARY libnlopt-cxx-dev "the nlopt_cxx library")
 
 add_library(ndacatch_kinematics STATIC
   cpp/src/hand_model.cpp
@@ -64,9 +72,11 @@ target_link_libraries(ndacatch_planning PUBLIC ndacatch_kinematics PRIVATE ${NLO
 target_compile_options(ndacatch_planning PRIVATE -Wall -Wextra)
 
 # --- sim: kinematics, Bullet (Debian's double-precision build) -------------------------
-find_package(PkgConfig REQUIRED)
+find_package(PkgConfig QUIET)
+ndacatch_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
 # The prefix must not be BULLET: a later FindBullet would mix the float and double builds.
-pkg_check_modules(BT64 REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(BT64 QUIET IMPORTED_TARGET bullet-float64)
+ndacatch_require(BT64_FOUND libbullet-dev "Bullet's double-precision build (bullet-float64.pc)")
 add_library(ndacatch_sim STATIC cpp/src/actuator.cpp cpp/src/world.cpp)
 target_link_libraries(ndacatch_sim PUBLIC ndacatch_kinematics PRIVATE PkgConfig::BT64)
 target_compile_options(ndacatch_sim PRIVATE -Wall -Wextra)
@@ -80,7 +90,8 @@ include(cmake/vision.cmake)
 # --- control + trial: everything above, toml++ for scenarios ---------------------------
 find_package(tomlplusplus 3 CONFIG QUIET)
 if(NOT tomlplusplus_FOUND)
-  pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+  pkg_check_modules(TOMLPP QUIET IMPORTED_TARGET tomlplusplus)
+  ndacatch_require(TOMLPP_FOUND libtomlplusplus-dev "toml++ (tomlplusplus)")
   add_library(tomlplusplus::tomlplusplus ALIAS PkgConfig::TOMLPP)
 endif()
 add_library(ndacatch_trial STATIC

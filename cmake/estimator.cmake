@@ -10,7 +10,8 @@ target_compile_options(ndacatch_estimation PRIVATE -Wall -Wextra)
 
 if(NDACATCH_BUILD_TESTS)
   enable_testing()  # harmless if the top level did it already; needed if this comes first
-  find_package(GTest REQUIRED)
+  find_package(GTest QUIET)
+  ndacatch_require(GTest_FOUND libgtest-dev "GoogleTest")
   include(GoogleTest)
   add_executable(ndacatch_estimator_tests ${PROJECT_SOURCE_DIR}/tests/cpp/test_ball_estimator.cpp)
   target_link_libraries(ndacatch_estimator_tests PRIVATE ndacatch_estimation GTest::gtest_main)

@@ -4,9 +4,12 @@
 # Debian's lean OpenCV pair (libopencv-core-dev + libopencv-imgproc-dev) ships
 # no CMake config and no .pc file, so find the header and the two libraries
 # directly; only opencv2/core.hpp and opencv2/imgproc.hpp are used.
-find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
-find_library(OPENCV_IMGPROC_LIBRARY opencv_imgproc REQUIRED)
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
+ndacatch_require(OPENCV_INCLUDE_DIR libopencv-core-dev "OpenCV's headers (opencv2/core.hpp)")
+find_library(OPENCV_CORE_LIBRARY opencv_core)
+ndacatch_require(OPENCV_CORE_LIBRARY libopencv-core-dev "the opencv_core library")
+find_library(OPENCV_IMGPROC_LIBRARY opencv_imgproc)
+ndacatch_require(OPENCV_IMGPROC_LIBRARY libopencv-imgproc-dev "the opencv_imgproc library")
 
 add_library(ndacatch_vision STATIC
   ${PROJECT_SOURCE_DIR}/cpp/src/camera.cpp

@@ -4,7 +4,7 @@
 # packages scripts/setup.sh installs; CI runs it after the test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh >/dev/null
+bash scripts/setup.sh --test >/dev/null
 cmake=.venv/bin/cmake
 $cmake -S . -B build/asan -G Ninja -DCMAKE_MAKE_PROGRAM="$(pwd)/.venv/bin/ninja" \
   -DNDACATCH_BUILD_TESTS=ON -DNDACATCH_BUILD_PYTHON=OFF -DNDACATCH_SANITIZE=ON \

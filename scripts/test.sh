@@ -3,7 +3,7 @@
 # Both always run; the exit status is non-zero when either fails.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh || exit 1
+bash scripts/setup.sh --test || exit 1
 status=0
 echo "== ctest =="
 .venv/bin/ctest --test-dir build/py --output-on-failure -j2 || status=1

@@ -1,4 +1,5 @@
-find_package(GTest 1.10 REQUIRED)
+find_package(GTest 1.10 QUIET)
+ndacatch_require(GTest_FOUND libgtest-dev "GoogleTest 1.10 or newer")
 include(GoogleTest)
 
 add_executable(ndacatch_core_tests
