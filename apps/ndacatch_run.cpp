@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "ndacatch/catch_planner.hpp"
-#include "ndacatch/hand_model.hpp"
-#include "ndacatch/scenario.hpp"
-#include "ndacatch/trial.hpp"
+#include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/kinematics/hand_model.hpp"
+#include "ndacatch/trial/scenario.hpp"
+#include "ndacatch/trial/trial.hpp"
 
 using namespace ndacatch;
 

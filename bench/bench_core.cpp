@@ -9,11 +9,11 @@
 #include <cstdlib>
 #include <vector>
 
-#include "ndacatch/catch_planner.hpp"
-#include "ndacatch/grasp_matrix.hpp"
-#include "ndacatch/grasp_properties.hpp"
-#include "ndacatch/jacobian.hpp"
-#include "ndacatch/manipulability.hpp"
+#include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/grasp/grasp_matrix.hpp"
+#include "ndacatch/grasp/grasp_properties.hpp"
+#include "ndacatch/grasp/jacobian.hpp"
+#include "ndacatch/grasp/manipulability.hpp"
 
 using namespace ndacatch;
 

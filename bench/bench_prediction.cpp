@@ -12,15 +12,15 @@
 #include <random>
 #include <vector>
 
-#include "ndacatch/ball_estimator.hpp"
-#include "ndacatch/blob_tracker.hpp"
-#include "ndacatch/camera.hpp"
-#include "ndacatch/render.hpp"
-#include "ndacatch/scenario.hpp"
-#include "ndacatch/trial.hpp"
-#include "ndacatch/triangulation.hpp"
-#include "ndacatch/world.hpp"
-#include "ndacatch/world_scene.hpp"
+#include "ndacatch/estimation/ball_estimator.hpp"
+#include "ndacatch/vision/blob_tracker.hpp"
+#include "ndacatch/vision/camera.hpp"
+#include "ndacatch/vision/render.hpp"
+#include "ndacatch/trial/scenario.hpp"
+#include "ndacatch/trial/trial.hpp"
+#include "ndacatch/vision/triangulation.hpp"
+#include "ndacatch/sim/world.hpp"
+#include "ndacatch/trial/world_scene.hpp"
 
 using namespace ndacatch;
 

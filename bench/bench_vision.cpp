@@ -13,8 +13,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "ndacatch/blob_tracker.hpp"
-#include "ndacatch/render.hpp"
+#include "ndacatch/vision/blob_tracker.hpp"
+#include "ndacatch/vision/render.hpp"
 
 using namespace ndacatch;
 using Clock = std::chrono::steady_clock;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "ndacatch/contact.hpp"
+#include "ndacatch/grasp/contact.hpp"
 
 namespace ndacatch::py_convert {
 

@@ -1,0 +1,23 @@
+// The phase controller's settings: its rate and latency, the lines that
+// trigger its phases, and the timing and strength of the closing and holding.
+// A scenario's [control] section.
+#pragma once
+
+namespace ndacatch {
+
+struct ControlSettings {
+  double rate_hz = 1000.0;
+  int latency_ticks = 1;          // frame -> command
+  double x1 = 0.33, x2 = 0.15;    // lines 1 and 2 (m); line 3 is the planner's x_c
+  double preshape_open_deg = 12.0;  // the pre-shape opens joints 2 and 3 this much from theta_goal
+  double close_lead = 0.015;      // s: start closing this long before the predicted arrival (tuned: 10 ms caught 94.8 %, 15 ms 98.0 % of lateral.toml in predictive mode)
+  double squeeze_deg = 10.0;      // holding: joints 2 and 3 beyond theta_goal
+  double squeeze_delay = 0.0;     // s after the predicted arrival before squeezing
+  double hold_time = 0.5;         // s after first contact that "caught" is judged on
+  // Arm mode: at the line-2 decision, a ball whose predicted crossing lies
+  // farther than this from every candidate the hand can reach from the arm's
+  // limits is out of reach (the hand does not try).
+  double reach_tolerance = 0.006;  // m
+};
+
+}  // namespace ndacatch

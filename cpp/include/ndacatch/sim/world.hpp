@@ -1,0 +1,133 @@
+// The 1 kHz Bullet world of seed 000, section IV-A: a table and a backdrop, a
+// rubber ball released from a stand, and the hand as a fixed-base btMultiBody
+// built from the same HandModel as the kinematics, its joints position
+// servoed within the URDF's torque and velocity limits.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ndacatch/sim/actuator.hpp"
+#include "ndacatch/kinematics/hand_model.hpp"
+
+namespace ndacatch {
+
+struct BallParams {
+  double radius = 0.031;       // 62 mm (seed IV-A)
+  double mass = 0.05;          // a hollow rubber ball of that size
+  double restitution = 0.85;   // Bullet multiplies it with the table's
+  double friction = 0.9;       // rubber on the table and on the fingers
+  double rolling_friction = 1e-4;
+  double spinning_friction = 1e-4;
+};
+
+struct TableParams {
+  double top_z = -0.235;   // the ball bounces here, rising to the hand at z ~ 0
+  double x_min = 0.15, x_max = 1.2, y_half = 0.3;
+  double restitution = 1.0;
+  double friction = 0.9;
+  double backdrop_y = 0.25;  // a wall behind the flight (for the camera), facing -y
+};
+
+// The stand: where and how the ball is released at t = 0. The default stand
+// is a chute the ball leaves rolling (spin = -v_x / r about y), so the bounce
+// keeps v_x: after it the ball rises at about (-2.0, 0, 2.0) m/s (2.8 m/s, the
+// seed's "at most 3 m/s") and peaks near the hand at x ~ 0.07 m, z ~ 0.
+struct Release {
+  Eigen::Vector3d position{0.958, 0.0, 0.078};
+  Eigen::Vector3d velocity{-2.0, 0.0, 0.0};
+  Eigen::Vector3d spin{0.0, -2.0 / 0.031, 0.0};
+};
+
+struct ServoParams {
+  // Joint-1 acceleration limit from docs/nda_hand.md (180 deg in 0.3 s); the
+  // flexion joints are lighter and get there ten times faster.
+  double joint1_acceleration = 314.0;  // rad/s^2
+  double flexion_acceleration = 3000.0;
+  // PD torques tau = I (w^2 e + 2 zeta w de + qdd_ref), clamped to the URDF
+  // effort, with I each joint's effective inertia: the same bandwidth for
+  // every joint, and w dt small enough for explicit 1 kHz integration.
+  double bandwidth_hz = 40.0;
+  double damping_ratio = 1.0;
+  // Arm joints (docs/nda_arm.md): linear-motor stages and a wrist roll.
+  double arm_linear_acceleration = 50.0;    // m/s^2
+  double arm_angular_acceleration = 300.0;  // rad/s^2
+};
+
+struct WorldOptions {
+  BallParams ball;
+  TableParams table;
+  Release release;
+  ServoParams servo;
+  double dt = 1e-3;  // one Bullet step per tick
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  Eigen::VectorXd q_initial;  // empty: the middle of the joint ranges
+  Eigen::VectorXd arm_q_initial;  // empty: the model's arm_q (home)
+  // Sideways velocity (m/s, along y) the first table bounce gives the ball: the
+  // seed's failure cause, a rubber ball's bounce leaving the vertical plane.
+  double bounce_lateral_velocity = 0.0;
+};
+
+struct WorldContact {
+  std::string body;   // "table", "backdrop" or a hand link name (the ball is the other body)
+  int link = -1;      // hand link index, -1 for table / backdrop
+  int finger = -1;    // finger of that link, -1 for the palm, table, backdrop
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // on the ball's surface (world)
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // into the ball (the inward normal of seed 001)
+  double normal_force = 0.0;                          // N, from the last step's impulse
+  double depth = 0.0;                                 // penetration (m, >= 0)
+};
+
+class World {
+ public:
+  explicit World(const HandModel& hand, WorldOptions options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  void step(int n = 1);
+  void reset();  // back to t = 0: the ball on its stand, the hand at q_initial
+  double time() const { return steps_ * options_.dt; }
+  long steps() const { return steps_; }
+
+  void set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                const Eigen::Vector3d& spin = Eigen::Vector3d::Zero());
+  Eigen::Vector3d ball_position() const;
+  Eigen::Vector3d ball_velocity() const;
+  Eigen::Vector3d ball_spin() const;
+
+  Eigen::VectorXd q() const;
+  Eigen::VectorXd qd() const;
+  void set_joint_targets(const Eigen::VectorXd& q);  // followed within the limits
+  void set_hand_state(const Eigen::VectorXd& q);     // teleport, at rest
+  const JointReference& reference() const { return reference_; }
+  // The arm carrying the hand (none for a hand alone): servoed like the fingers.
+  Eigen::VectorXd arm_q() const;
+  Eigen::VectorXd arm_qd() const;
+  void set_arm_targets(const Eigen::VectorXd& q_a);  // followed within the limits
+  void set_arm_state(const Eigen::VectorXd& q_a);    // teleport, at rest
+  const JointReference& arm_reference() const { return arm_reference_; }
+  std::vector<WorldContact> contacts() const;
+
+  const HandModel& hand() const { return hand_; }
+  const WorldOptions& options() const { return options_; }
+
+ private:
+  struct Bullet;  // the Bullet objects, kept out of this header
+  void build();
+  void resolve_table();
+  HandModel hand_;  // a copy: the world owns everything it steps
+  WorldOptions options_;
+  std::unique_ptr<Bullet> bt_;
+  void sync_arm();  // the model's arm_q follows the simulated arm
+  JointReference reference_, arm_reference_;
+  std::vector<int> joint_link_;  // bullet link index of each hand joint
+  std::vector<int> arm_link_;    // bullet link index of each arm joint
+  long steps_ = 0;
+  bool bounced_ = false;  // the first table impact happened
+};
+
+}  // namespace ndacatch

@@ -1,0 +1,82 @@
+// A catching scenario: the world, the camera, the lines, the controller and
+// the planner settings of one experiment, read from TOML. One parser serves
+// the C++ app and Python, so both reject the same bad files the same way.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ndacatch/control/control_settings.hpp"
+#include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/sim/world.hpp"
+
+namespace ndacatch {
+
+// A box that only the cameras see (an obstacle in the view), for occlusion tests.
+struct Occluder {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);
+  double gray = 40;
+};
+
+struct CameraSettings {
+  std::vector<Occluder> occluders;
+  int width = 256, height = 256;
+  double rate_hz = 1000.0;   // one frame per control tick at 1 kHz
+  double noise_std = 2.0;    // gray levels
+  double exposure = 0.0;     // s of motion blur (0: none)
+  // The second camera of the stereo pair (predictive mode): above and in
+  // front of the flight, looking down at it; same resolution and rate.
+  Eigen::Vector3d stereo_eye{0.30, -0.70, 0.55};
+  Eigen::Vector3d stereo_target{0.275, 0.0, -0.07};
+  double stereo_fov_deg = 40.0;
+};
+
+// Per-trial random spreads, each drawn from the trial's seed (all default 0:
+// the nominal throw). Normal distributions with these standard deviations,
+// except dropped_frames (a probability per frame), extra_latency_max (a
+// uniform integer 0..max of extra ticks) and lateral_velocity_max (uniform).
+struct Perturbations {
+  double lateral_velocity_std = 0.0;  // m/s added along y at the bounce
+  double lateral_velocity_max = 0.0;  // m/s: plus a uniform draw in [-max, max] (sweeps)
+  double release_position_std = 0.0;  // m, per axis
+  double release_speed_std = 0.0;     // relative, scales the release velocity
+  double release_spin_std = 0.0;      // rad/s, per axis
+  double restitution_std = 0.0;       // of the ball (clamped to [0, 1])
+  double friction_std = 0.0;          // of the ball (clamped to >= 0)
+  double camera_noise_std = 0.0;      // gray levels added to the camera's noise (clamped >= 0)
+  double dropped_frames = 0.0;        // probability that a frame yields no measurement
+  int extra_latency_max = 0;          // ticks
+};
+
+struct Scenario {
+  std::string name = "paper";
+  // "paper": the seed's strategy (one camera, the plane y = 0); "predictive":
+  // stereo, a ballistic estimator and lateral candidates; "arm": predictive
+  // with the hand on an arm that carries it to the predicted crossing.
+  std::string mode = "paper";
+  std::string hand_urdf;        // empty: the built-in NDA Hand
+  std::string arm_urdf;         // arm mode; empty: the built-in catching stage (nda_arm.urdf)
+  WorldOptions world;
+  CameraSettings camera;
+  ControlSettings control;
+  PlannerOptions planner;             // the seed's candidates: the y_c row
+  std::vector<double> lateral_rows;   // [planner] y rows beyond y_c, used in predictive and arm modes only
+  Perturbations perturbations;
+  double duration = 1.2;        // s of simulated time per trial
+};
+
+// Throws std::invalid_argument naming the key for unknown keys, wrong types
+// and impossible values; the file's path and line for TOML syntax errors.
+Scenario load_scenario_file(const std::string& path);
+Scenario load_scenario_string(const std::string& toml, const std::string& source = "<string>");
+
+// Checks the values of a scenario built in code (the loader calls it too).
+void validate(const Scenario& s);
+
+// The planner options the scenario's mode uses: paper mode plans the y_c row
+// only (its standby is the seed's), predictive mode adds the lateral rows.
+PlannerOptions planner_options(const Scenario& s);
+
+}  // namespace ndacatch

@@ -1,0 +1,57 @@
+#include "ndacatch/sim/actuator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace ndacatch {
+
+JointReference::JointReference(Eigen::VectorXd lower, Eigen::VectorXd upper, Eigen::VectorXd v_max,
+                               Eigen::VectorXd a_max)
+    : lower_(std::move(lower)), upper_(std::move(upper)), v_max_(std::move(v_max)), a_max_(std::move(a_max)) {
+  const auto n = lower_.size();
+  if (upper_.size() != n || v_max_.size() != n || a_max_.size() != n)
+    throw std::invalid_argument("JointReference: limits of different sizes");
+  if ((v_max_.array() <= 0).any() || (a_max_.array() <= 0).any())
+    throw std::invalid_argument("JointReference: velocity and acceleration limits must be positive");
+  reset(((lower_ + upper_) / 2).eval());
+}
+
+void JointReference::reset(const Eigen::VectorXd& q) {
+  if (q.size() != lower_.size() || !q.allFinite())
+    throw std::invalid_argument("joint positions must be " + std::to_string(lower_.size()) + " finite values");
+  q_ = q.cwiseMax(lower_).cwiseMin(upper_);
+  qd_ = Eigen::VectorXd::Zero(q.size());
+  target_ = q_;
+}
+
+void JointReference::set_target(const Eigen::VectorXd& target) {
+  if (target.size() != lower_.size())
+    throw std::invalid_argument("joint targets must have " + std::to_string(lower_.size()) + " values, got " +
+                                std::to_string(target.size()));
+  if (!target.allFinite()) throw std::invalid_argument("joint targets contain NaN or infinite values");
+  target_ = target.cwiseMax(lower_).cwiseMin(upper_);
+}
+
+void JointReference::step(double dt) {
+  for (Eigen::Index i = 0; i < q_.size(); ++i) {
+    const double e = target_(i) - q_(i);
+    // Fastest velocity that can still stop at the target within the acceleration limit.
+    const double v_stop = std::sqrt(2.0 * a_max_(i) * std::abs(e));
+    const double v_des = std::copysign(std::min(v_max_(i), v_stop), e);
+    const double dv = std::clamp(v_des - qd_(i), -a_max_(i) * dt, a_max_(i) * dt);
+    const double v_new = qd_(i) + dv;
+    double q_new = q_(i) + 0.5 * (qd_(i) + v_new) * dt;
+    // Land exactly on the target instead of dithering around it.
+    if ((e > 0 && q_new >= target_(i)) || (e < 0 && q_new <= target_(i)) || e == 0) {
+      q_new = target_(i);
+      qd_(i) = 0.0;
+    } else {
+      qd_(i) = v_new;
+    }
+    q_(i) = q_new;
+  }
+}
+
+}  // namespace ndacatch

@@ -1,0 +1,480 @@
+#include "ndacatch/sim/world.hpp"
+
+#include "ndacatch/sim/table_bounce.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+static_assert(sizeof(btScalar) == 8, "ndacatch needs Bullet's double-precision build (bullet-float64)");
+
+namespace ndacatch {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btQuaternion bt(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+btTransform bt(const Eigen::Isometry3d& T) {
+  return btTransform(bt(Eigen::Matrix3d(T.linear())), bt(Eigen::Vector3d(T.translation())));
+}
+
+void check_finite3(const Eigen::Vector3d& v, const char* name) {
+  if (!v.allFinite()) throw std::invalid_argument(std::string(name) + " contains NaN or infinite values");
+}
+
+// Beyond these the 1 ms Bullet step returns NaN (a spin of 3e88 rad/s did within a few steps);
+// a thrown ball is metres, metres per second and hundreds of rad/s.
+constexpr double kMaxPosition = 100.0, kMaxSpeed = 100.0, kMaxSpin = 1e4, kMaxGravity = 1e3;
+
+void check_bounded3(const Eigen::Vector3d& v, const char* name, double max, const char* unit) {
+  check_finite3(v, name);
+  if (v.norm() > max)
+    throw std::invalid_argument(std::string(name) + " must be at most " + std::to_string(static_cast<int>(max)) + " " +
+                                unit + " in magnitude");
+}
+
+void check_options(const WorldOptions& o) {
+  auto pos = [](double v, const char* n) {
+    if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
+  };
+  auto nonneg = [](double v, const char* n) {
+    if (!std::isfinite(v) || v < 0) throw std::invalid_argument(std::string(n) + " must be finite and >= 0");
+  };
+  pos(o.ball.radius, "ball.radius");
+  pos(o.ball.mass, "ball.mass");
+  // A ball of 8e77 m made the first steps NaN.
+  if (o.ball.radius > 1.0) throw std::invalid_argument("ball.radius must be at most 1 m");
+  if (o.ball.mass > 1e3) throw std::invalid_argument("ball.mass must be at most 1000 kg");
+  if (std::abs(o.table.top_z) > kMaxPosition) throw std::invalid_argument("table.top_z must be within 100 m");
+  nonneg(o.ball.restitution, "ball.restitution");
+  nonneg(o.ball.friction, "ball.friction");
+  nonneg(o.ball.rolling_friction, "ball.rolling_friction");
+  nonneg(o.ball.spinning_friction, "ball.spinning_friction");
+  nonneg(o.table.restitution, "table.restitution");
+  nonneg(o.table.friction, "table.friction");
+  if (o.ball.restitution > 1.0 || o.table.restitution > 1.0)
+    throw std::invalid_argument("restitution above 1 would create energy");
+  if (!std::isfinite(o.table.top_z) || !(o.table.x_max > o.table.x_min) || !(o.table.y_half > 0))
+    throw std::invalid_argument("table extents must be finite, x_max > x_min, y_half > 0");
+  pos(o.dt, "dt");
+  check_bounded3(o.gravity, "gravity", kMaxGravity, "m/s^2");
+  if (o.dt > 0.01) throw std::invalid_argument("dt must be at most 0.01 s");
+  if (!std::isfinite(o.bounce_lateral_velocity)) throw std::invalid_argument("bounce_lateral_velocity must be finite");
+  check_bounded3(o.release.position, "release.position", kMaxPosition, "m");
+  check_bounded3(o.release.velocity, "release.velocity", kMaxSpeed, "m/s");
+  check_bounded3(o.release.spin, "release.spin", kMaxSpin, "rad/s");
+  pos(o.servo.joint1_acceleration, "servo.joint1_acceleration");
+  pos(o.servo.flexion_acceleration, "servo.flexion_acceleration");
+  pos(o.servo.bandwidth_hz, "servo.bandwidth_hz");
+  pos(o.servo.damping_ratio, "servo.damping_ratio");
+  pos(o.servo.arm_linear_acceleration, "servo.arm_linear_acceleration");
+  pos(o.servo.arm_angular_acceleration, "servo.arm_angular_acceleration");
+  if (2.0 * M_PI * o.servo.bandwidth_hz * o.dt > 0.3)
+    // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
+    throw std::invalid_argument("servo.bandwidth_hz too high for dt: needs 2 pi f dt <= 0.3");
+}
+
+btCollisionShape* make_shape(const Primitive& p) {
+  switch (p.kind) {
+    case Primitive::Kind::Sphere: return new btSphereShape(p.radius);
+    case Primitive::Kind::Cylinder: return new btCylinderShapeZ(btVector3(p.radius, p.radius, p.length / 2));
+    case Primitive::Kind::Box: return new btBoxShape(bt(Eigen::Vector3d(p.size / 2)));
+  }
+  return nullptr;
+}
+
+// The diagonal of the joint-space mass matrix: the inertia of everything
+// beyond the joint at link jl about its axis (its mass for a prismatic joint).
+// Sets each servo's gains.
+double inertia_beyond(const HandModel& hand, const std::vector<Eigen::Isometry3d>& T, int jl, bool prismatic) {
+  const auto& links = hand.links();
+  const Eigen::Vector3d z = T[jl].linear() * links[jl].axis, o = T[jl].translation();
+  double I = 0;
+  for (int l = jl; l < static_cast<int>(links.size()); ++l) {
+    int a = l;  // is l in the subtree of jl? (parents come before children)
+    while (a > jl) a = links[a].parent;
+    if (a != jl) continue;
+    if (prismatic) {
+      I += links[l].mass;
+      continue;
+    }
+    const Eigen::Vector3d c = T[l] * links[l].com;
+    const Eigen::Vector3d zl = T[l].linear().transpose() * z;
+    I += links[l].mass * z.cross(c - o).squaredNorm() + zl.dot(links[l].inertia * zl);
+  }
+  return I;
+}
+
+// One tick of the servo law for a group of joints (the fingers, or the arm):
+// tau = I (w^2 e + 2 zeta w de + qdd_ref), I the joint's inertia at the
+// current pose; prismatic joints also carry their load's weight
+// (feed-forward), as a real stage's current loop does.
+void servo(btMultiBody& mb, JointReference& ref, const std::vector<int>& links, const std::vector<HandJoint>& joints,
+           const HandModel& hand, const std::vector<Eigen::Isometry3d>& T, const WorldOptions& o) {
+  const double w = 2.0 * M_PI * o.servo.bandwidth_hz, zeta = o.servo.damping_ratio;
+  const Eigen::VectorXd qd_before = ref.velocity();
+  ref.step(o.dt);
+  for (std::size_t j = 0; j < links.size(); ++j) {
+    const int jl = joints[j].link, bl = links[j];
+    const double I = inertia_beyond(hand, T, jl, joints[j].prismatic);
+    const double e = ref.position()(j) - mb.getJointPos(bl);
+    const double de = ref.velocity()(j) - mb.getJointVel(bl);
+    const double qdd_ref = (ref.velocity()(j) - qd_before(j)) / o.dt;
+    double tau = I * (w * w * e + 2.0 * zeta * w * de + qdd_ref);
+    if (joints[j].prismatic) tau -= I * o.gravity.dot(T[jl].linear() * hand.links()[jl].axis);
+    mb.addJointTorque(bl, std::clamp(tau, -joints[j].effort, joints[j].effort));
+  }
+}
+
+}  // namespace
+
+// Everything Bullet, owned here and destroyed in reverse order.
+struct World::Bullet {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::unique_ptr<btMultiBody> hand;
+  std::unique_ptr<btDefaultMotionState> ball_motion;
+  std::unique_ptr<btRigidBody> ball, backdrop;  // the table is analytic (table_bounce.hpp)
+  TableContact table_contact;                   // of the last step
+
+  Bullet() {
+    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+  }
+  ~Bullet() {
+    for (auto& c : constraints) world->removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    if (hand) world->removeMultiBody(hand.get());
+    for (auto* b : {ball.get(), backdrop.get()})
+      if (b) world->removeRigidBody(b);
+  }
+  btCollisionShape* own(btCollisionShape* s) {
+    shapes.emplace_back(s);
+    return s;
+  }
+};
+
+World::World(const HandModel& hand, WorldOptions options) : hand_(hand), options_(std::move(options)) {
+  check_options(options_);
+  if (options_.q_initial.size() == 0) {
+    const Eigen::MatrixX2d L = hand_.joint_limits();
+    options_.q_initial = (L.col(0) + L.col(1)) / 2;
+  }
+  hand_.check_q(options_.q_initial, "q_initial");
+  if (options_.arm_q_initial.size() == 0) options_.arm_q_initial = hand_.arm_q();
+  hand_.set_arm_q(options_.arm_q_initial);  // checks size, NaN and limits
+  reset();
+}
+
+World::~World() = default;
+
+void World::build() {
+  bt_ = std::make_unique<Bullet>();
+  auto& w = *bt_->world;
+  w.setGravity(bt(options_.gravity));
+  const auto& links = hand_.links();
+  const int n_links = static_cast<int>(links.size()) - 1;
+
+  // The hand: the root link is the fixed base; links keep their URDF order
+  // (parents first), Bullet link i is HandModel link i + 1. Each Bullet link
+  // frame sits at the link's centre of mass with the URDF link's orientation
+  // (the inertia tensor's diagonal is used: exact for principal-axis links).
+  auto inertia_diag = [](const HandLink& L) { return btVector3(L.inertia(0, 0), L.inertia(1, 1), L.inertia(2, 2)); };
+  bt_->hand = std::make_unique<btMultiBody>(n_links, 0.0, inertia_diag(links[0]), true, false);
+  btMultiBody& mb = *bt_->hand;
+  mb.setBaseWorldTransform(bt(Eigen::Isometry3d(hand_.base() * Eigen::Translation3d(links[0].com))));
+  joint_link_.assign(hand_.n_joints(), -1);
+  arm_link_.assign(hand_.n_arm_joints(), -1);
+  for (int l = 1; l <= n_links; ++l) {
+    const HandLink& L = links[l];
+    const HandLink& P = links[L.parent];
+    const btQuaternion rot_parent_to_this = bt(Eigen::Matrix3d(L.origin.linear().transpose()));
+    const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(L.origin.translation() - P.com));
+    const btVector3 pivot_to_com = bt(L.com);
+    const bool prismatic = (L.arm_joint >= 0 && hand_.arm_joints()[L.arm_joint].prismatic) ||
+                           (L.joint >= 0 && hand_.joints()[L.joint].prismatic);
+    if (prismatic) {
+      mb.setupPrismatic(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
+                        parent_com_to_pivot, pivot_to_com, true);
+      (L.joint >= 0 ? joint_link_[L.joint] : arm_link_[L.arm_joint]) = l - 1;
+    } else if (L.joint >= 0 || L.arm_joint >= 0) {
+      mb.setupRevolute(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, bt(L.axis),
+                       parent_com_to_pivot, pivot_to_com, true);
+      (L.joint >= 0 ? joint_link_[L.joint] : arm_link_[L.arm_joint]) = l - 1;
+    } else {
+      mb.setupFixed(l - 1, L.mass, inertia_diag(L), L.parent - 1, rot_parent_to_this, parent_com_to_pivot,
+                    pivot_to_com, true);
+    }
+  }
+  mb.finalizeMultiDof();
+  mb.setCanSleep(false);
+  mb.setHasSelfCollision(false);  // the planner keeps fingers apart; palm-finger contact is not modelled
+  mb.setLinearDamping(0.0);
+  mb.setAngularDamping(0.0);
+  w.addMultiBody(&mb);
+
+  // Colliders: a compound of the link's primitives, placed relative to its COM.
+  for (int l = 0; l <= n_links; ++l) {
+    const HandLink& L = links[l];
+    if (L.collisions.empty()) continue;
+    auto* compound = new btCompoundShape();
+    bt_->own(compound);
+    for (const auto& p : L.collisions)
+      compound->addChildShape(bt(Eigen::Isometry3d(Eigen::Translation3d(-L.com) * p.origin)), bt_->own(make_shape(p)));
+    auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, l - 1);
+    col->setCollisionShape(compound);
+    col->setFriction(options_.ball.friction);
+    col->setRestitution(0.0);
+    col->setUserIndex(l);
+    w.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                         btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    if (l == 0) mb.setBaseCollider(col.get());
+    else mb.getLink(l - 1).m_collider = col.get();
+    bt_->colliders.push_back(std::move(col));
+  }
+
+  // Joint limits (constraint rows only when a limit is reached).
+  const auto& joints = hand_.joints();
+  for (int j = 0; j < hand_.n_joints(); ++j) {
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, joint_link_[j], joints[j].lower, joints[j].upper);
+    w.addMultiBodyConstraint(limit.get());
+    bt_->constraints.push_back(std::move(limit));
+  }
+  Eigen::VectorXd a_max(hand_.n_joints());
+  for (const auto& F : hand_.fingers())
+    for (std::size_t k = 0; k < F.joints.size(); ++k)
+      a_max(F.joints[k]) = k == 0 ? options_.servo.joint1_acceleration : options_.servo.flexion_acceleration;
+  const Eigen::MatrixX2d L = hand_.joint_limits();
+  reference_ = JointReference(L.col(0), L.col(1), hand_.velocity_limits(), a_max);
+  const auto& arm = hand_.arm_joints();
+  const Eigen::MatrixX2d LA = hand_.arm_joint_limits();
+  Eigen::VectorXd arm_a_max(hand_.n_arm_joints());
+  for (int k = 0; k < hand_.n_arm_joints(); ++k) {
+    arm_a_max(k) = arm[k].prismatic ? options_.servo.arm_linear_acceleration : options_.servo.arm_angular_acceleration;
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, arm_link_[k], LA(k, 0), LA(k, 1));
+    w.addMultiBodyConstraint(limit.get());
+    bt_->constraints.push_back(std::move(limit));
+  }
+  arm_reference_ = JointReference(LA.col(0), LA.col(1), hand_.arm_velocity_limits(), arm_a_max);
+
+  // The backdrop (the table is not a Bullet body: see table_bounce.hpp).
+  auto make_static = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& center, double restitution,
+                         double friction, int id) {
+    btCollisionShape* shape = bt_->own(new btBoxShape(bt(half)));
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
+    info.m_startWorldTransform.setOrigin(bt(center));
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setRestitution(restitution);
+    body->setFriction(friction);
+    // No rolling/spinning friction of its own: Bullet combines them as
+    // r_a f_b + f_a r_b, so the ball's own coefficients set the effect.
+    body->setUserIndex(id);
+    w.addRigidBody(body.get());
+    return body;
+  };
+  const TableParams& t = options_.table;
+  bt_->backdrop = make_static(Eigen::Vector3d(1.0, 0.01, 0.6), Eigen::Vector3d(0.4, t.backdrop_y + 0.01, 0.0), 0.5,
+                              0.5, -3);
+
+  // The ball.
+  const BallParams& b = options_.ball;
+  btCollisionShape* sphere = bt_->own(new btSphereShape(b.radius));
+  btVector3 inertia;
+  sphere->calculateLocalInertia(b.mass, inertia);  // solid sphere; 2/3 m r^2 for a thin shell would spin less
+  bt_->ball_motion = std::make_unique<btDefaultMotionState>();
+  btRigidBody::btRigidBodyConstructionInfo info(b.mass, bt_->ball_motion.get(), sphere, inertia);
+  bt_->ball = std::make_unique<btRigidBody>(info);
+  bt_->ball->setRestitution(b.restitution);
+  bt_->ball->setFriction(b.friction);
+  bt_->ball->setRollingFriction(b.rolling_friction);
+  bt_->ball->setSpinningFriction(b.spinning_friction);
+  bt_->ball->setActivationState(DISABLE_DEACTIVATION);
+  bt_->ball->setDamping(0.0, 0.0);
+  bt_->ball->setUserIndex(-1);
+  w.addRigidBody(bt_->ball.get());
+}
+
+void World::reset() {
+  // A fresh Bullet world: contact caches and warm starts would otherwise make
+  // a reset run differ from the first one.
+  build();
+  steps_ = 0;
+  bounced_ = false;
+  set_arm_state(options_.arm_q_initial);
+  set_hand_state(options_.q_initial);
+  const Release& r = options_.release;
+  set_ball(r.position, r.velocity, r.spin);
+}
+
+void World::step(int n) {
+  if (n < 0) throw std::invalid_argument("step count must be >= 0");
+  btMultiBody& mb = *bt_->hand;
+  for (int s = 0; s < n; ++s) {
+    // The inertia about a joint changes several-fold as a finger curls;
+    // gains from a stale value would make the explicit servo ring or diverge.
+    // One set of link poses serves both groups.
+    const auto T = hand_.link_poses(q());
+    servo(mb, reference_, joint_link_, hand_.joints(), hand_, T, options_);
+    if (hand_.n_arm_joints() > 0) servo(mb, arm_reference_, arm_link_, hand_.arm_joints(), hand_, T, options_);
+    bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step; clears the torques
+    sync_arm();
+    resolve_table();
+    ++steps_;
+  }
+}
+
+void World::resolve_table() {
+  const TableParams& t = options_.table;
+  const BallParams& b = options_.ball;
+  TableSurface surface;
+  surface.top_z = t.top_z;
+  surface.x_min = t.x_min;
+  surface.x_max = t.x_max;
+  surface.y_half = t.y_half;
+  surface.restitution = b.restitution * t.restitution;  // combined as Bullet does
+  surface.friction = b.friction * t.friction;
+  surface.rolling_friction = b.rolling_friction;
+  surface.spinning_friction = b.spinning_friction;
+  BallState state{ball_position(), ball_velocity(), ball_spin()};
+  bt_->table_contact = resolve_table_contact(state, surface, b.mass, b.radius, options_.dt, -options_.gravity.z());
+  if (!bt_->table_contact.touching) return;
+  if (!bounced_ && state.velocity.z() > 0) {
+    bounced_ = true;
+    state.velocity.y() += options_.bounce_lateral_velocity;
+  }
+  set_ball(state.position, state.velocity, state.spin);
+}
+
+void World::set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, const Eigen::Vector3d& spin) {
+  check_bounded3(position, "position", kMaxPosition, "m");
+  check_bounded3(velocity, "velocity", kMaxSpeed, "m/s");
+  check_bounded3(spin, "spin", kMaxSpin, "rad/s");
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(bt(position));
+  btRigidBody& ball = *bt_->ball;
+  ball.setWorldTransform(T);
+  ball.getMotionState()->setWorldTransform(T);
+  ball.setInterpolationWorldTransform(T);
+  ball.setLinearVelocity(bt(velocity));
+  ball.setAngularVelocity(bt(spin));
+  ball.setInterpolationLinearVelocity(bt(velocity));
+  ball.setInterpolationAngularVelocity(bt(spin));
+  ball.clearForces();
+  ball.activate(true);
+}
+
+Eigen::Vector3d World::ball_position() const { return eig(bt_->ball->getWorldTransform().getOrigin()); }
+Eigen::Vector3d World::ball_velocity() const { return eig(bt_->ball->getLinearVelocity()); }
+Eigen::Vector3d World::ball_spin() const { return eig(bt_->ball->getAngularVelocity()); }
+
+namespace {
+// Positions (or velocities) of the Bullet links that carry the given joints.
+Eigen::VectorXd joint_state(const btMultiBody& mb, const std::vector<int>& links, bool velocity) {
+  Eigen::VectorXd v(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) v(i) = velocity ? mb.getJointVel(links[i]) : mb.getJointPos(links[i]);
+  return v;
+}
+}  // namespace
+
+Eigen::VectorXd World::q() const { return joint_state(*bt_->hand, joint_link_, false); }
+Eigen::VectorXd World::qd() const { return joint_state(*bt_->hand, joint_link_, true); }
+
+void World::set_joint_targets(const Eigen::VectorXd& q) { reference_.set_target(q); }
+
+Eigen::VectorXd World::arm_q() const { return joint_state(*bt_->hand, arm_link_, false); }
+Eigen::VectorXd World::arm_qd() const { return joint_state(*bt_->hand, arm_link_, true); }
+
+void World::set_arm_targets(const Eigen::VectorXd& q_a) { arm_reference_.set_target(q_a); }
+
+void World::sync_arm() {
+  if (hand_.n_arm_joints() == 0) return;
+  // The limit constraints allow a sliver of overshoot; the model takes none.
+  const Eigen::MatrixX2d L = hand_.arm_joint_limits();
+  hand_.set_arm_q(arm_q().cwiseMax(L.col(0)).cwiseMin(L.col(1)));
+}
+
+namespace {
+// Teleport joints to `q` at rest, and move the colliders with the links now
+// rather than at the next step.
+void place_joints(btMultiBody& mb, const std::vector<int>& links, const Eigen::VectorXd& q) {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    mb.setJointPos(links[i], q(i));
+    mb.setJointVel(links[i], 0.0);
+  }
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  mb.forwardKinematics(scratch_q, scratch_m);
+  mb.updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+}
+}  // namespace
+
+void World::set_arm_state(const Eigen::VectorXd& q_a) {
+  hand_.set_arm_q(q_a);  // checks size, NaN and limits
+  place_joints(*bt_->hand, arm_link_, q_a);
+  arm_reference_.reset(q_a);
+}
+
+void World::set_hand_state(const Eigen::VectorXd& q) {
+  hand_.check_q(q, "q");
+  place_joints(*bt_->hand, joint_link_, q);
+  reference_.reset(q);
+}
+
+std::vector<WorldContact> World::contacts() const {
+  std::vector<WorldContact> out;
+  if (bt_->table_contact.touching) {
+    WorldContact c;
+    c.body = "table";
+    c.point = bt_->table_contact.point;
+    c.normal = Eigen::Vector3d::UnitZ();
+    c.normal_force = bt_->table_contact.normal_impulse / options_.dt;
+    out.push_back(c);
+  }
+  const btCollisionObject* ball = bt_->ball.get();
+  const int n = bt_->dispatcher.getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = bt_->dispatcher.getManifoldByIndexInternal(i);
+    const bool ball_is_a = m->getBody0() == ball, ball_is_b = m->getBody1() == ball;
+    if (!ball_is_a && !ball_is_b) continue;
+    const btCollisionObject* other = ball_is_a ? m->getBody1() : m->getBody0();
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = m->getContactPoint(k);
+      if (pt.getDistance() > 1e-4) continue;  // speculative points ahead of contact
+      WorldContact c;
+      const int id = other->getUserIndex();
+      if (id >= 0) {
+        c.link = id;
+        c.body = hand_.links()[id].name;
+        c.finger = hand_.links()[id].finger;
+      } else {
+        c.body = "backdrop";
+      }
+      // m_normalWorldOnB points from B toward A; we want it from the other body into the ball.
+      const Eigen::Vector3d nB = eig(pt.m_normalWorldOnB);
+      c.normal = ball_is_a ? nB : Eigen::Vector3d(-nB);
+      c.point = eig(ball_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+      c.normal_force = pt.getAppliedImpulse() / options_.dt;
+      c.depth = std::max(0.0, -static_cast<double>(pt.getDistance()));
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace ndacatch

@@ -1,0 +1,229 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ndacatch/sim/world.hpp"
+
+using namespace ndacatch;
+
+namespace {
+const HandModel& nda() {
+  static const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  return hand;
+}
+// A world whose ball flies far from the hand and the table.
+WorldOptions open_air() {
+  WorldOptions o;
+  o.release.position = Eigen::Vector3d(1.0, -0.2, 0.5);
+  o.release.velocity = Eigen::Vector3d(-0.5, 0.0, 1.0);
+  return o;
+}
+}  // namespace
+
+TEST(World, FreeFlightFollowsTheBallisticPath) {
+  World w(nda(), open_air());
+  const Eigen::Vector3d p0 = w.ball_position(), v0 = w.ball_velocity();
+  w.step(300);
+  const double t = w.time();
+  EXPECT_NEAR(t, 0.3, 1e-12);
+  const Eigen::Vector3d g(0, 0, -9.81);
+  const Eigen::Vector3d expect = p0 + v0 * t + 0.5 * g * t * t;
+  // Semi-implicit Euler's error is g t dt / 2 = 1.5 mm here; allow it.
+  EXPECT_LT((w.ball_position() - expect).norm(), 0.5 * 9.81 * t * 1e-3 + 1e-6);
+  EXPECT_LT((w.ball_velocity() - (v0 + g * t)).norm(), 1e-9);
+}
+
+TEST(World, BounceApexFollowsTheRestitution) {
+  WorldOptions o;
+  o.release.position = Eigen::Vector3d(0.7, 0.0, 0.2);
+  o.release.velocity = Eigen::Vector3d::Zero();
+  World w(nda(), o);
+  const double r = o.ball.radius, floor = o.table.top_z + r;
+  const double e = o.ball.restitution * o.table.restitution;
+  double h0 = w.ball_position().z() - floor, apex = -1, prev_vz = 0;
+  bool bounced = false;
+  for (int i = 0; i < 1500 && apex < 0; ++i) {
+    w.step();
+    const double vz = w.ball_velocity().z();
+    if (vz > 0) bounced = true;
+    if (bounced && prev_vz > 0 && vz <= 0) apex = w.ball_position().z() - floor;
+    prev_vz = vz;
+  }
+  ASSERT_GT(apex, 0);
+  EXPECT_NEAR(apex / h0, e * e, 0.03);  // the apex height scales with e^2
+}
+
+TEST(World, EnergyNeverGrows) {
+  WorldOptions o;
+  o.release.position = Eigen::Vector3d(0.7, 0.0, 0.2);
+  o.release.velocity = Eigen::Vector3d(-0.3, 0.1, 0.0);
+  World w(nda(), o);
+  const double m = o.ball.mass;
+  auto energy = [&] {
+    const double I = 0.4 * m * o.ball.radius * o.ball.radius;
+    return 0.5 * m * w.ball_velocity().squaredNorm() + 0.5 * I * w.ball_spin().squaredNorm() +
+           m * 9.81 * w.ball_position().z();
+  };
+  double e_max = energy();
+  for (int i = 0; i < 1500; ++i) {
+    w.step();
+    const double e = energy();
+    EXPECT_LE(e, e_max + 1e-3 * e_max + 1e-6) << "t = " << w.time();
+    e_max = std::max(e_max, e);
+  }
+}
+
+TEST(World, SameSetupSameRun) {
+  World a(nda()), b(nda());
+  a.step(500);
+  b.step(500);
+  EXPECT_EQ(a.ball_position(), b.ball_position());
+  a.reset();
+  a.step(500);
+  EXPECT_EQ(a.ball_position(), b.ball_position());
+  EXPECT_EQ(a.q(), b.q());
+}
+
+// Joint 1 through 180 degrees in about 0.3 s (seed 000, II-A) and a small
+// pre-shaping move well under 0.05 s, within the URDF limits.
+TEST(World, ServoStepsMatchTheSeedFigures) {
+  World w(nda(), open_air());
+  const Eigen::MatrixX2d L = nda().joint_limits();
+  Eigen::VectorXd q = w.q();
+  q(3) = L(3, 0);
+  w.set_hand_state(q);
+  q(3) = L(3, 1);  // finger 2, joint 1: -90 -> +90 degrees
+  w.set_joint_targets(q);
+  double t_reach = -1;
+  const Eigen::VectorXd vmax = nda().velocity_limits();
+  for (int i = 0; i < 600; ++i) {
+    w.step();
+    EXPECT_LE(std::abs(w.qd()(3)), vmax(3) * 1.15);
+    EXPECT_GE(w.q()(3), L(3, 0) - 0.02);
+    EXPECT_LE(w.q()(3), L(3, 1) + 0.02);
+    if (t_reach < 0 && std::abs(w.q()(3) - L(3, 1)) < 0.02) t_reach = w.time();
+  }
+  ASSERT_GT(t_reach, 0);
+  EXPECT_NEAR(t_reach, 0.30, 0.03);
+
+  // A 10 degree move of every flexion joint.
+  const Eigen::VectorXd start = w.q();
+  Eigen::VectorXd goal = start;
+  for (int j : {1, 2, 4, 5, 7, 8}) goal(j) += 10 * M_PI / 180;
+  w.set_joint_targets(goal);
+  double t0 = w.time(), t_small = -1;
+  for (int i = 0; i < 100 && t_small < 0; ++i) {
+    w.step();
+    if ((w.q() - goal).cwiseAbs().maxCoeff() < 0.5 * M_PI / 180) t_small = w.time() - t0;
+  }
+  ASSERT_GT(t_small, 0);
+  EXPECT_LT(t_small, 0.03);  // the seed: "less than 0.05 sec"
+}
+
+TEST(World, ContactsNameTheBodies) {
+  WorldOptions o;
+  o.release.position = Eigen::Vector3d(0.7, 0.0, o.table.top_z + o.ball.radius + 0.001);
+  o.release.velocity = Eigen::Vector3d::Zero();
+  World w(nda(), o);
+  w.step(200);  // resting on the table
+  const auto cs = w.contacts();
+  ASSERT_FALSE(cs.empty());
+  EXPECT_EQ(cs[0].body, "table");
+  EXPECT_NEAR(cs[0].normal.z(), 1.0, 1e-6);
+  double f = 0;
+  for (const auto& c : cs) f += c.normal_force;
+  EXPECT_NEAR(f, o.ball.mass * 9.81, 0.05 * o.ball.mass * 9.81);
+  // A ball dropped onto a fingertip touches that finger.
+  World h(nda(), open_air());
+  const Eigen::Vector3d tip = nda().fingertip_center(h.q(), 1);
+  h.set_ball(tip + Eigen::Vector3d(0, 0, 0.031 + 0.009 + 0.002), Eigen::Vector3d::Zero());
+  bool touched = false;
+  for (int i = 0; i < 40 && !touched; ++i) {
+    h.step();
+    for (const auto& c : h.contacts()) touched |= c.finger == 1;
+  }
+  EXPECT_TRUE(touched);
+}
+
+TEST(World, BadInputIsAClearError) {
+  World w(nda());
+  EXPECT_THROW(w.set_ball(Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(w.set_joint_targets(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(w.set_joint_targets(Eigen::VectorXd::Constant(9, NAN)), std::invalid_argument);
+  EXPECT_THROW(w.step(-1), std::invalid_argument);
+  WorldOptions o;
+  o.ball.mass = -1;
+  EXPECT_THROW(World(nda(), o), std::invalid_argument);
+  o = WorldOptions{};
+  o.ball.restitution = 1.5;
+  EXPECT_THROW(World(nda(), o), std::invalid_argument);
+}
+
+#include "ndacatch/sim/table_bounce.hpp"
+
+// A solid sphere that lands sliding leaves rolling at 5/7 of its horizontal
+// speed when friction is high enough, and keeps it when friction is zero.
+TEST(TableBounce, SlidingSphereLeavesRolling) {
+  TableSurface t;
+  t.restitution = 0.8;
+  t.friction = 10.0;
+  const double m = 0.05, r = 0.031;
+  BallState b;
+  b.position = Eigen::Vector3d(0, 0, r - 1e-3);
+  b.velocity = Eigen::Vector3d(-2.0, 0.0, -2.5);
+  const TableContact c = resolve_table_contact(b, t, m, r, 1e-3, 9.81);
+  ASSERT_TRUE(c.touching);
+  EXPECT_NEAR(b.velocity.x(), -2.0 * 5.0 / 7.0, 1e-12);
+  EXPECT_NEAR(b.velocity.z(), 2.0, 1e-12);
+  EXPECT_NEAR(b.spin.y(), b.velocity.x() / r, 1e-9);  // rolling: w_y = v_x / r
+  EXPECT_NEAR(c.normal_impulse, m * 1.8 * 2.5, 1e-12);
+  EXPECT_NEAR(b.position.z(), r + 0.8e-3, 1e-15);
+  t.friction = 0.0;
+  BallState s;
+  s.position = Eigen::Vector3d(0, 0, r - 1e-3);
+  s.velocity = Eigen::Vector3d(-2.0, 0.0, -2.5);
+  resolve_table_contact(s, t, m, r, 1e-3, 9.81);
+  EXPECT_EQ(s.velocity.x(), -2.0);
+  EXPECT_EQ(s.spin.norm(), 0.0);
+}
+
+// Limited friction slides the whole impact: dv = mu (1 + e) |v_n|.
+TEST(TableBounce, CoulombLimitedImpact) {
+  TableSurface t;
+  t.restitution = 0.5;
+  t.friction = 0.1;
+  BallState b;
+  b.position = Eigen::Vector3d(0, 0, 0.03);
+  b.velocity = Eigen::Vector3d(3.0, 0.0, -1.0);
+  resolve_table_contact(b, t, 0.05, 0.031, 1e-3, 9.81);
+  EXPECT_NEAR(b.velocity.x(), 3.0 - 0.1 * 1.5 * 1.0, 1e-12);
+}
+
+TEST(TableBounce, OffTheTableNothingHappens) {
+  TableSurface t;
+  t.x_max = 0.5;
+  BallState b;
+  b.position = Eigen::Vector3d(0.6, 0, 0.0);
+  b.velocity = Eigen::Vector3d(0, 0, -1);
+  EXPECT_FALSE(resolve_table_contact(b, t, 0.05, 0.031, 1e-3, 9.81).touching);
+  EXPECT_EQ(b.velocity.z(), -1.0);
+}
+
+TEST(World, AbsurdBallStatesAreRejectedNotTurnedIntoNaN) {
+  // A spin of 3e88 rad/s was accepted and the ball's state was NaN a few steps later.
+  World w(nda(), WorldOptions{});
+  EXPECT_THROW(w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Constant(3e88)),
+               std::invalid_argument);
+  EXPECT_THROW(w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-1e6, 0, 0), Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-100, 0, 0), Eigen::Vector3d(0, 1e4, 0));  // the limits
+  w.step(50);
+  EXPECT_TRUE(w.ball_position().allFinite() && w.ball_spin().allFinite() && w.q().allFinite());
+  WorldOptions o;
+  o.release.spin = Eigen::Vector3d::Constant(3e88);
+  EXPECT_THROW(World(nda(), o), std::invalid_argument);
+  WorldOptions big;
+  big.ball.radius = 8e77;  // NaN within the first steps
+  EXPECT_THROW(World(nda(), big), std::invalid_argument);
+}

@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "ndacatch/control/phase_controller.hpp"
+#include "ndacatch/trial/scenario.hpp"
+#include "ndacatch/trial/trial.hpp"
+
+using namespace ndacatch;
+
+namespace {
+const HandModel& nda() {
+  static const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  return hand;
+}
+const Scenario& paper() {
+  static const Scenario s = load_scenario_file(PAPER_TOML);
+  return s;
+}
+const CatchPlan& plan() {
+  static const CatchPlan p = plan_catch_grasps(nda(), planner_options(paper()));
+  return p;
+}
+std::string message(const std::string& toml) {
+  try {
+    load_scenario_string(toml);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(Scenario, PaperFileIsTheSeedSetup) {
+  const Scenario& s = paper();
+  EXPECT_EQ(s.name, "paper");
+  EXPECT_DOUBLE_EQ(s.control.x1, 0.33);
+  EXPECT_DOUBLE_EQ(s.control.x2, 0.15);
+  EXPECT_DOUBLE_EQ(s.planner.x_c, 0.07);
+  EXPECT_EQ(s.planner.z_c.size(), 21u);
+  EXPECT_DOUBLE_EQ(s.world.ball.radius, 0.031);
+  EXPECT_DOUBLE_EQ(s.camera.rate_hz, 1000.0);
+}
+
+TEST(Scenario, BadFilesAreClearErrors) {
+  EXPECT_NE(message("colour = 3").find("colour: unknown key"), std::string::npos);
+  EXPECT_NE(message("[ball]\nmas = 1").find("ball.mas: unknown key"), std::string::npos);
+  EXPECT_NE(message("[ball]\nmass = -1").find("ball.mass"), std::string::npos);
+  EXPECT_NE(message("[ball]\nmass = 'heavy'").find("ball.mass: must be a number"), std::string::npos);
+  EXPECT_NE(message("[lines]\nx1 = 0.1\nx2 = 0.2").find("x1 > x2 > x3"), std::string::npos);
+  EXPECT_NE(message("[camera]\nrate_hz = 500").find("one rate"), std::string::npos);
+  EXPECT_NE(message("[release]\nposition = [1, 2]").find("array of 3"), std::string::npos);
+  EXPECT_NE(message("mode = 'magic'").find("mode"), std::string::npos);
+  EXPECT_NE(message("[ball\nmass = 1").find("<string>:1"), std::string::npos);
+  // 2^32 + 256 wrapped to a valid 256 when narrowed to int.
+  EXPECT_NE(message("[camera]\nwidth = 4294967552").find("camera.width: integer out of range"), std::string::npos)
+      << message("[camera]\nwidth = 4294967552");
+  // A tiny z step overflowed the int cast of the candidate count (UB: zero candidates); a tiny
+  // y step looped for ever.
+  EXPECT_NE(message("[planner]\nz_step = 1e-300").find("more than 1000 candidates"), std::string::npos);
+  EXPECT_NE(message("[planner]\ny_min = 0.0\ny_max = 1.0\ny_step = 1e-300").find("more than 50 lateral rows"),
+            std::string::npos);
+  // Loaded before, then rejected by the world at the first trial without the key's name.
+  EXPECT_NE(message("[ball]\nrolling_friction = -1.0").find("ball.rolling_friction"), std::string::npos);
+  EXPECT_THROW(load_scenario_file("/nonexistent.toml"), std::invalid_argument);
+}
+
+TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
+  PhaseController c(plan(), nda(), paper().control);
+  auto obs = [](double t, double x, double z) {
+    BallObservation o;
+    o.found = true;
+    o.t = t;
+    o.position = Eigen::Vector3d(x, 0, z);
+    return o;
+  };
+  double t = 0, x = 0.5;
+  for (; x > 0.331; x -= 0.002, t += 1e-3) c.update(obs(t, x, -0.05));
+  EXPECT_EQ(c.phase(), Phase::Standby);
+  EXPECT_EQ(c.targets(), plan().q_standby);
+  c.update(obs(t, 0.3295, 0.0071));
+  EXPECT_EQ(c.phase(), Phase::Preshape);
+  EXPECT_NEAR(c.events().z1, 0.0071, 1e-12);
+  EXPECT_EQ(c.events().candidate, 14);  // z_c = 8 mm is nearest to 7.1 mm
+  // Beyond the range: clamped to the end candidate.
+  x = 0.3295;
+  for (; x > 0.151; x -= 0.002, t += 1e-3) c.update(obs(t, x, 0.0));
+  c.update(obs(t, 0.1495, -0.05));
+  EXPECT_EQ(c.phase(), Phase::Catching);
+  EXPECT_EQ(c.events().candidate, 0);
+  EXPECT_NE(c.events().candidate, c.events().candidate_line1);  // re-targeted at line 2
+  EXPECT_NEAR(c.events().vx_line2, -2.0, 1e-6);
+  EXPECT_NEAR(c.events().t_arrival, t + (0.1495 - 0.07) / 2.0, 1e-6);
+  // Without measurements the closing still happens at the predicted time.
+  BallObservation none;
+  for (int i = 0; i < 60; ++i) {
+    none.t = t + i * 1e-3;
+    c.update(none);
+  }
+  EXPECT_EQ(c.phase(), Phase::Holding);
+  EXPECT_NEAR(c.events().t_close, c.events().t_arrival - paper().control.close_lead, 1.1e-3);
+}
+
+TEST(Trial, DefaultScenarioIsCaughtWithThePlannedGrasp) {
+  const TrialResult r = run_trial(paper(), nda(), plan(), 1);
+  EXPECT_EQ(r.outcome, "caught") << r.detail;
+  EXPECT_GE(r.candidate, 0);
+  EXPECT_NEAR(r.sigma_achieved / r.sigma_planned, 1.0, 0.2);
+  const TrialResult again = run_trial(paper(), nda(), plan(), 1);
+  EXPECT_EQ(again.outcome, r.outcome);
+  EXPECT_EQ(again.log.q, r.log.q);
+}
+
+TEST(Trial, PhaseChangesFollowTheMeasuredCrossings) {
+  const TrialResult r = run_trial(paper(), nda(), plan(), 2);
+  ASSERT_GT(r.log.t.size(), 10);
+  // The first tick in pre-shape is the tick the measured x crossed line 1;
+  // it happens exactly once.
+  int changes = 0;
+  for (Eigen::Index i = 1; i < r.log.t.size(); ++i) {
+    if (r.log.phase(i) == 1 && r.log.phase(i - 1) == 0) {
+      ++changes;
+      EXPECT_LE(r.log.ball_measured(i, 0), 0.33);
+      EXPECT_GT(r.log.ball_measured(i - 1, 0), 0.33);
+      EXPECT_DOUBLE_EQ(r.log.t(i), r.t_line1);
+    }
+  }
+  EXPECT_EQ(changes, 1);
+}
+
+TEST(Trial, ConstructedFailuresAreClassified) {
+  Scenario s = paper();
+  s.world.release.velocity.y() = 0.06 / 0.45;  // about 60 mm out of the plane at the hand
+  EXPECT_EQ(run_trial(s, nda(), plan(), 3).outcome, "missed");
+  s = paper();
+  s.control.latency_ticks = 100;  // every command reaches the joints 0.1 s late: still at standby on arrival
+  EXPECT_EQ(run_trial(s, nda(), plan(), 4).outcome, "late");
+  s = paper();
+  Occluder wall;  // an obstacle between the camera and the flight from x = 0.12 to 0.4 m
+  wall.center = Eigen::Vector3d(0.26, -0.3, -0.1);
+  wall.size = Eigen::Vector3d(0.28, 0.01, 0.5);
+  s.camera.occluders.push_back(wall);
+  const TrialResult lost = run_trial(s, nda(), plan(), 5);
+  EXPECT_EQ(lost.outcome, "lost_track") << lost.detail;
+}
