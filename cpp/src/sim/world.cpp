@@ -338,18 +338,22 @@ void World::step(int n) {
   }
 }
 
+TableSurface table_surface(const BallParams& ball, const TableParams& table) {
+  TableSurface s;
+  s.top_z = table.top_z;
+  s.x_min = table.x_min;
+  s.x_max = table.x_max;
+  s.y_half = table.y_half;
+  s.restitution = ball.restitution * table.restitution;  // combined as Bullet combines them
+  s.friction = ball.friction * table.friction;
+  s.rolling_friction = ball.rolling_friction;
+  s.spinning_friction = ball.spinning_friction;
+  return s;
+}
+
 void World::resolve_table() {
-  const TableParams& t = options_.table;
   const BallParams& b = options_.ball;
-  TableSurface surface;
-  surface.top_z = t.top_z;
-  surface.x_min = t.x_min;
-  surface.x_max = t.x_max;
-  surface.y_half = t.y_half;
-  surface.restitution = b.restitution * t.restitution;  // combined as Bullet does
-  surface.friction = b.friction * t.friction;
-  surface.rolling_friction = b.rolling_friction;
-  surface.spinning_friction = b.spinning_friction;
+  const TableSurface surface = table_surface(b, options_.table);
   BallState state{ball_position(), ball_velocity(), ball_spin()};
   bt_->table_contact = resolve_table_contact(state, surface, b.mass, b.radius, options_.dt, -options_.gravity.z());
   if (!bt_->table_contact.touching) return;

@@ -81,15 +81,7 @@ BallEstimatorOptions estimator_options(const Scenario& sc) {
   BallEstimatorOptions o;
   o.gravity = -sc.world.gravity.z();
   o.radius = sc.world.ball.radius;
-  const TableParams& t = sc.world.table;
-  o.table.top_z = t.top_z;
-  o.table.x_min = t.x_min;
-  o.table.x_max = t.x_max;
-  o.table.y_half = t.y_half;
-  o.table.restitution = sc.world.ball.restitution * t.restitution;
-  o.table.friction = sc.world.ball.friction * t.friction;
-  o.table.rolling_friction = sc.world.ball.rolling_friction;
-  o.table.spinning_friction = sc.world.ball.spinning_friction;
+  o.table = table_surface(sc.world.ball, sc.world.table);
   o.impact_step = sc.world.dt;  // the world resolves an impact at the end of its step
   o.restitution_std = std::max(o.restitution_std, sc.perturbations.restitution_std);
   return o;

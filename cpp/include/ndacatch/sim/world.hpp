@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ndacatch/sim/actuator.hpp"
+#include "ndacatch/sim/table_bounce.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
 
 namespace ndacatch {
@@ -31,6 +32,11 @@ struct TableParams {
   double friction = 0.9;
   double backdrop_y = 0.25;  // a wall behind the flight (for the camera), facing -y
 };
+
+// The analytic table the ball bounces on, as the world resolves it: the
+// ball's and the table's restitution and friction multiplied, as Bullet
+// combines them. The estimator predicts the bounce with the same surface.
+TableSurface table_surface(const BallParams& ball, const TableParams& table);
 
 // The stand: where and how the ball is released at t = 0. The default stand
 // is a chute the ball leaves rolling (spin = -v_x / r about y), so the bounce
