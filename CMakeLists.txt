@@ -41,15 +41,17 @@ ndacatch_layer(vision DEPS ndacatch_util                      # camera, renderer
   PRIVATE_DEPS ${OPENCV_IMGPROC_LIBRARY} ${OPENCV_CORE_LIBRARY} SYSTEM_INCLUDES ${OPENCV_INCLUDE_DIR})
 ndacatch_layer(estimation DEPS ndacatch_sim)                  # ball-state fit and prediction (the sim's bounce)
 ndacatch_layer(control DEPS ndacatch_planning)                # the phase controller
-ndacatch_layer(trial DEPS ndacatch_control ndacatch_sim ndacatch_vision ndacatch_estimation
-  PRIVATE_DEPS tomlplusplus::tomlplusplus)                    # scenario, one trial: sense, estimate, act, judge
+ndacatch_layer(trial DEPS ndacatch_control ndacatch_sim ndacatch_vision ndacatch_estimation)
+                                                              # scenario, one trial: sense, estimate, act, judge
+ndacatch_layer(parsers DEPS ndacatch_trial                    # files -> models: scenario TOML (URDF next)
+  PRIVATE_DEPS tomlplusplus::tomlplusplus)
 
 # --- apps ---------------------------------------------------------------------
 add_executable(ndacatch_run apps/ndacatch_run.cpp)
-target_link_libraries(ndacatch_run PRIVATE ndacatch_trial)
+target_link_libraries(ndacatch_run PRIVATE ndacatch_parsers)
 
 add_executable(ndacatch_bench_prediction bench/bench_prediction.cpp)
-target_link_libraries(ndacatch_bench_prediction PRIVATE ndacatch_trial)
+target_link_libraries(ndacatch_bench_prediction PRIVATE ndacatch_parsers)
 
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
 target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning ndacatch_sim)
@@ -64,7 +66,7 @@ if(NDACATCH_BUILD_PYTHON)
   file(GLOB binding_sources CONFIGURE_DEPENDS bindings/*.cpp bindings/*/*.cpp)
   pybind11_add_module(_core MODULE ${binding_sources})
   target_include_directories(_core PRIVATE bindings)
-  target_link_libraries(_core PRIVATE ndacatch_trial)
+  target_link_libraries(_core PRIVATE ndacatch_parsers)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
   install(TARGETS ndacatch_bench_core ndacatch_bench_vision ndacatch_run RUNTIME DESTINATION ndacatch/bin)

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
 #include "ndacatch/trial/scenario.hpp"
 #include "ndacatch/trial/trial.hpp"

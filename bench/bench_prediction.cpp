@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ndacatch/estimation/ball_estimator.hpp"
+#include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/vision/blob_tracker.hpp"
 #include "ndacatch/vision/camera.hpp"
 #include "ndacatch/vision/render.hpp"

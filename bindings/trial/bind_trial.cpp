@@ -2,6 +2,7 @@
 
 #include "convert.hpp"
 #include "ndacatch/control/phase_controller.hpp"
+#include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/trial/scenario.hpp"
 #include "ndacatch/trial/trial.hpp"
 #include "ndacatch/sim/world.hpp"

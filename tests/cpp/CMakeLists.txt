@@ -1,5 +1,6 @@
 # One GoogleTest executable per layer, ndacatch_<layer>_tests from
-# tests/cpp/<layer>/*.cpp, linked against that layer's library only.
+# tests/cpp/<layer>/*.cpp, linked against that layer's library and the
+# parsers (which read the test data: the URDFs and scenario files).
 find_package(GTest 1.10 QUIET)
 ndacatch_require(GTest_FOUND libgtest-dev "GoogleTest 1.10 or newer")
 include(GoogleTest)
@@ -8,7 +9,7 @@ set(NDACATCH_DATA ${PROJECT_SOURCE_DIR}/python/ndacatch/data)
 function(ndacatch_layer_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   add_executable(ndacatch_${layer}_tests ${sources})
-  target_link_libraries(ndacatch_${layer}_tests PRIVATE ndacatch_${layer} GTest::gtest_main)
+  target_link_libraries(ndacatch_${layer}_tests PRIVATE ndacatch_${layer} ndacatch_parsers GTest::gtest_main)
   target_compile_options(ndacatch_${layer}_tests PRIVATE -Wall -Wextra)
   target_compile_definitions(ndacatch_${layer}_tests PRIVATE
     NDA_HAND_URDF="${NDACATCH_DATA}/nda_hand.urdf"

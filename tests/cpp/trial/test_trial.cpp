@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "ndacatch/control/phase_controller.hpp"
+#include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/trial/scenario.hpp"
 #include "ndacatch/trial/trial.hpp"
 

@@ -1,6 +1,6 @@
 // A catching scenario: the world, the camera, the lines, the controller and
-// the planner settings of one experiment, read from TOML. One parser serves
-// the C++ app and Python, so both reject the same bad files the same way.
+// the planner settings of one experiment (read from TOML by
+// ndacatch/parsers/scenario_toml.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -66,11 +66,6 @@ struct Scenario {
   Perturbations perturbations;
   double duration = 1.2;        // s of simulated time per trial
 };
-
-// Throws std::invalid_argument naming the key for unknown keys, wrong types
-// and impossible values; the file's path and line for TOML syntax errors.
-Scenario load_scenario_file(const std::string& path);
-Scenario load_scenario_string(const std::string& toml, const std::string& source = "<string>");
 
 // Checks the values of a scenario built in code (the loader calls it too).
 void validate(const Scenario& s);

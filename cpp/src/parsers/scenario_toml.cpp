@@ -1,0 +1,246 @@
+#include "ndacatch/parsers/scenario_toml.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+namespace ndacatch {
+namespace {
+
+[[noreturn]] void fail(const std::string& key, const std::string& what) {
+  throw std::invalid_argument("scenario: " + key + ": " + what);
+}
+
+// Reads a table, remembering which keys were used so the rest are errors.
+class Reader {
+ public:
+  Reader(const toml::table* t, std::string prefix) : t_(t), prefix_(std::move(prefix)) {}
+
+  Reader sub(const std::string& key) {
+    used_.insert(key);
+    if (!t_) return Reader(nullptr, path(key));
+    const toml::node* n = t_->get(key);
+    if (!n) return Reader(nullptr, path(key));
+    if (!n->is_table()) fail(path(key), "must be a table");
+    return Reader(n->as_table(), path(key));
+  }
+  void number(const std::string& key, double& out) {
+    if (const toml::node* n = find(key)) {
+      if (n->is_integer()) out = static_cast<double>(n->as_integer()->get());
+      else if (n->is_floating_point()) out = n->as_floating_point()->get();
+      else fail(path(key), "must be a number");
+      if (!std::isfinite(out)) fail(path(key), "must be finite");
+    }
+  }
+  void integer(const std::string& key, int& out) {
+    if (const toml::node* n = find(key)) {
+      if (!n->is_integer()) fail(path(key), "must be an integer");
+      const std::int64_t v = n->as_integer()->get();
+      // Checked before narrowing: 4294967552 would otherwise wrap to 256.
+      if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        fail(path(key), "integer out of range");
+      out = static_cast<int>(v);
+    }
+  }
+  void text(const std::string& key, std::string& out) {
+    if (const toml::node* n = find(key)) {
+      if (!n->is_string()) fail(path(key), "must be a string");
+      out = n->as_string()->get();
+    }
+  }
+  void vec3(const std::string& key, Eigen::Vector3d& out) {
+    if (const toml::node* n = find(key)) {
+      const toml::array* a = n->as_array();
+      if (!a || a->size() != 3) fail(path(key), "must be an array of 3 numbers");
+      for (std::size_t i = 0; i < 3; ++i) {
+        const auto v = (*a)[i].value<double>();
+        if (!v || !std::isfinite(*v)) fail(path(key), "must be an array of 3 finite numbers");
+        out(static_cast<Eigen::Index>(i)) = *v;
+      }
+    }
+  }
+  // An array of tables, e.g. [[camera.occluders]].
+  std::vector<Reader> tables(const std::string& key) {
+    std::vector<Reader> out;
+    const toml::node* n = find(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(path(key), "must be an array of tables ([[" + path(key) + "]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table* t = (*a)[i].as_table();
+      if (!t) fail(path(key), "must be an array of tables");
+      out.emplace_back(t, path(key) + "[" + std::to_string(i) + "]");
+    }
+    return out;
+  }
+  // Every key of this table must have been read.
+  void finish() const {
+    if (!t_) return;
+    for (const auto& [k, v] : *t_)
+      if (!used_.count(std::string(k.str()))) fail(path(std::string(k.str())), "unknown key");
+  }
+
+ private:
+  std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  const toml::node* find(const std::string& key) {
+    used_.insert(key);
+    return t_ ? t_->get(key) : nullptr;
+  }
+  const toml::table* t_;
+  std::string prefix_;
+  std::set<std::string> used_;
+};
+
+Scenario from_table(const toml::table& root) {
+  Scenario s;
+  Reader r(&root, "");
+  r.text("name", s.name);
+  r.text("mode", s.mode);
+  r.text("hand_urdf", s.hand_urdf);
+  r.text("arm_urdf", s.arm_urdf);
+  r.number("duration", s.duration);
+
+  Reader ball = r.sub("ball");
+  BallParams& b = s.world.ball;
+  ball.number("radius", b.radius);
+  ball.number("mass", b.mass);
+  ball.number("restitution", b.restitution);
+  ball.number("friction", b.friction);
+  ball.number("rolling_friction", b.rolling_friction);
+  ball.number("spinning_friction", b.spinning_friction);
+  ball.finish();
+
+  Reader table = r.sub("table");
+  TableParams& t = s.world.table;
+  table.number("top_z", t.top_z);
+  table.number("x_min", t.x_min);
+  table.number("x_max", t.x_max);
+  table.number("y_half", t.y_half);
+  table.number("restitution", t.restitution);
+  table.number("friction", t.friction);
+  table.number("backdrop_y", t.backdrop_y);
+  table.finish();
+
+  Reader rel = r.sub("release");
+  rel.vec3("position", s.world.release.position);
+  rel.vec3("velocity", s.world.release.velocity);
+  rel.vec3("spin", s.world.release.spin);
+  rel.finish();
+
+  Reader cam = r.sub("camera");
+  cam.integer("width", s.camera.width);
+  cam.integer("height", s.camera.height);
+  cam.number("rate_hz", s.camera.rate_hz);
+  cam.number("noise_std", s.camera.noise_std);
+  cam.number("exposure", s.camera.exposure);
+  cam.vec3("stereo_eye", s.camera.stereo_eye);
+  cam.vec3("stereo_target", s.camera.stereo_target);
+  cam.number("stereo_fov_deg", s.camera.stereo_fov_deg);
+  for (Reader& o : cam.tables("occluders")) {
+    Occluder occ;
+    o.vec3("center", occ.center);
+    o.vec3("size", occ.size);
+    o.number("gray", occ.gray);
+    o.finish();
+    if ((occ.size.array() <= 0).any()) fail("camera.occluders", "size must be positive");
+    s.camera.occluders.push_back(occ);
+  }
+  cam.finish();
+
+  Reader lines = r.sub("lines");
+  lines.number("x1", s.control.x1);
+  lines.number("x2", s.control.x2);
+  lines.number("x3", s.planner.x_c);
+  lines.finish();
+
+  Reader ctl = r.sub("control");
+  ctl.number("rate_hz", s.control.rate_hz);
+  ctl.integer("latency_ticks", s.control.latency_ticks);
+  ctl.number("preshape_open_deg", s.control.preshape_open_deg);
+  ctl.number("close_lead", s.control.close_lead);
+  ctl.number("squeeze_deg", s.control.squeeze_deg);
+  ctl.number("squeeze_delay", s.control.squeeze_delay);
+  ctl.number("hold_time", s.control.hold_time);
+  ctl.number("reach_tolerance", s.control.reach_tolerance);
+  ctl.number("servo_bandwidth_hz", s.world.servo.bandwidth_hz);
+  ctl.finish();
+
+  Reader pt = r.sub("perturbations");
+  Perturbations& P = s.perturbations;
+  pt.number("lateral_velocity_std", P.lateral_velocity_std);
+  pt.number("lateral_velocity_max", P.lateral_velocity_max);
+  pt.number("release_position_std", P.release_position_std);
+  pt.number("release_speed_std", P.release_speed_std);
+  pt.number("release_spin_std", P.release_spin_std);
+  pt.number("restitution_std", P.restitution_std);
+  pt.number("friction_std", P.friction_std);
+  pt.number("camera_noise_std", P.camera_noise_std);
+  pt.number("dropped_frames", P.dropped_frames);
+  pt.integer("extra_latency_max", P.extra_latency_max);
+  pt.finish();
+
+  Reader pl = r.sub("planner");
+  double z_min = -0.02, z_max = 0.02, z_step = 0.002;
+  pl.number("z_min", z_min);
+  pl.number("z_max", z_max);
+  pl.number("z_step", z_step);
+  double y_min = 0.0, y_max = 0.0, y_step = 0.01;  // lateral rows (predictive mode); default only y = 0
+  pl.number("y_min", y_min);
+  pl.number("y_max", y_max);
+  pl.number("y_step", y_step);
+  pl.number("offset_limit_deg", s.planner.offset_limit_deg);
+  pl.number("standby_open_deg", s.planner.standby_open_deg);
+  pl.number("ball_speed_x", s.planner.ball_speed_x);
+  pl.finish();
+  if (!(z_step > 0) || !(z_max >= z_min)) fail("planner", "needs z_step > 0 and z_max >= z_min");
+  // Counts are bounded as doubles before any int conversion: a tiny step gave
+  // an out-of-range (undefined) cast for z and an endless loop for y.
+  const double nz = std::floor((z_max - z_min) / z_step + 1e-9) + 1;
+  if (!(nz <= 1000)) fail("planner", "more than 1000 candidates");
+  s.planner.z_c.clear();
+  for (int i = 0; i < static_cast<int>(nz); ++i) s.planner.z_c.push_back(z_min + i * z_step);
+  if (!(y_step > 0) || !(y_max >= y_min) || y_min > 0 || y_max < 0)
+    fail("planner", "needs y_step > 0 and y_min <= 0 <= y_max");
+  const double ny = std::floor((y_max - y_min) / y_step + 1e-9) + 1;
+  if (!(ny <= 51)) fail("planner", "more than 50 lateral rows");
+  s.lateral_rows.clear();
+  for (int k = 0; k < static_cast<int>(ny); ++k) {
+    const double y = y_min + k * y_step;
+    if (std::abs(y) > 1e-9) s.lateral_rows.push_back(y);
+  }
+  if (s.lateral_rows.size() > 50) fail("planner", "more than 50 lateral rows");
+  s.planner.ball_radius = s.world.ball.radius;
+  s.planner.x2 = s.control.x2;
+  r.finish();
+  validate(s);
+  return s;
+}
+
+// A TOML syntax error as invalid_argument naming the source, line and column.
+template <class Parse>
+Scenario parse_reporting_position(Parse&& parse, const std::string& source) {
+  toml::table root;
+  try {
+    root = parse();
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw std::invalid_argument("scenario: " + source + ":" + std::to_string(where.line) + ":" +
+                                std::to_string(where.column) + ": " + std::string(e.description()));
+  }
+  return from_table(root);
+}
+}  // namespace
+
+Scenario load_scenario_string(const std::string& text, const std::string& source) {
+  return parse_reporting_position([&] { return toml::parse(text, source); }, source);
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  return parse_reporting_position([&] { return toml::parse_file(path); }, path);
+}
+
+}  // namespace ndacatch
