@@ -68,12 +68,21 @@ if(NDACATCH_BUILD_PYTHON)
   target_include_directories(_core PRIVATE bindings)
   target_link_libraries(_core PRIVATE ndacatch_parsers)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
-  install(TARGETS _core LIBRARY DESTINATION ndacatch)
-  install(TARGETS ndacatch_bench_core ndacatch_bench_vision ndacatch_run RUNTIME DESTINATION ndacatch/bin)
+  install(TARGETS _core LIBRARY DESTINATION ndacatch COMPONENT python)
+  install(TARGETS ndacatch_bench_core ndacatch_bench_vision ndacatch_run RUNTIME DESTINATION ndacatch/bin COMPONENT python)
 endif()
+
+include(cmake/install.cmake)
 
 # --- tests ----------------------------------------------------------------------
 if(NDACATCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+  if(NOT NDACATCH_SANITIZE)  # the example links the installed layers without the sanitizer runtime
+    add_test(NAME Examples.OneCatchAgainstTheInstalledLibrary
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                     -DWORK=${PROJECT_BINARY_DIR}/example-one-catch -DGENERATOR=${CMAKE_GENERATOR}
+                     -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+                     -P ${PROJECT_SOURCE_DIR}/tests/examples/one_catch.cmake)
+  endif()
 endif()

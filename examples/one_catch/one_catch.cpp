@@ -1,0 +1,30 @@
+// One throw of the seed's set-up (paper.toml), caught by the NDA Hand: load the
+// scenario and the hand, plan the catching grasps, run the 1 kHz trial, print
+// what happened. Usage: one_catch [SEED]
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "ndacatch/parsers/scenario_toml.hpp"
+#include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/trial/trial.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ndacatch;
+  const std::uint64_t seed = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 0;
+  try {
+    const std::string data = NDACATCH_DATA_DIR;
+    const Scenario scenario = load_scenario_file(data + "/scenarios/paper.toml");
+    const HandModel hand = HandModel::from_urdf_file(data + "/nda_hand.urdf");
+    const CatchPlan plan = plan_catch_grasps(hand, planner_options(scenario));
+    const TrialResult r = run_trial(scenario, hand, plan, seed);
+    std::printf("scenario %s, seed %llu: %s\n", scenario.name.c_str(), static_cast<unsigned long long>(seed),
+                r.outcome.c_str());
+    std::printf("sigma planned %.4g, achieved %.4g\n", r.sigma_planned, r.sigma_achieved);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "one_catch: %s\n", e.what());
+    return 1;
+  }
+}
