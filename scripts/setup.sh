@@ -37,7 +37,9 @@ if ((${#want[@]})); then
   echo "setup: installing Debian packages: ${want[*]}"
   sudo=""; [[ $(id -u) -eq 0 ]] || sudo="sudo"
   $sudo apt-get update -qq || echo "setup: apt-get update failed; trying the package lists this machine has" >&2
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${want[@]}" >/dev/null || true
+  apt_install() { DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "$@" >/dev/null; }
+  # One unknown package fails the whole batch: then try each, so the message names only the culprits.
+  apt_install "${want[@]}" || for pkg in "${want[@]}"; do apt_install "$pkg" || true; done
   mapfile -t still < <(missing "${want[@]}")
   if ((${#still[@]})); then
     echo "setup: these Debian packages could not be installed: ${still[*]}" >&2
