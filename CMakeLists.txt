@@ -29,9 +29,7 @@ include(cmake/layer.cmake)
 # --- the layers, bottom up: each knows only the ones listed as its DEPS ---------
 ndacatch_layer(util DEPS Eigen3::Eigen)                       # input checks
 ndacatch_layer(grasp DEPS ndacatch_util)                      # G, J, contact models, null spaces, sigma
-ndacatch_layer(kinematics DEPS ndacatch_grasp                 # hand model, IK, self-collision
-  PRIVATE_DEPS ${URDFDOM_MODEL_LIBRARY} ${CONSOLE_BRIDGE_LIBRARY}
-  SYSTEM_INCLUDES ${URDFDOM_INCLUDE_DIR} ${URDFDOM_HEADERS_INCLUDE_DIR})
+ndacatch_layer(kinematics DEPS ndacatch_grasp)                # hand model, IK, self-collision
 ndacatch_layer(planning DEPS ndacatch_kinematics              # the catching-grasp table
   PRIVATE_DEPS ${NLOPT_CXX_LIBRARY} SYSTEM_INCLUDES ${NLOPT_INCLUDE_DIR})
 ndacatch_layer(sim DEPS ndacatch_kinematics                   # the 1 kHz Bullet world, table bounce
@@ -43,8 +41,9 @@ ndacatch_layer(estimation DEPS ndacatch_sim)                  # ball-state fit a
 ndacatch_layer(control DEPS ndacatch_planning)                # the phase controller
 ndacatch_layer(trial DEPS ndacatch_control ndacatch_sim ndacatch_vision ndacatch_estimation)
                                                               # scenario, one trial: sense, estimate, act, judge
-ndacatch_layer(parsers DEPS ndacatch_trial                    # files -> models: scenario TOML (URDF next)
-  PRIVATE_DEPS tomlplusplus::tomlplusplus)
+ndacatch_layer(parsers DEPS ndacatch_trial                    # files -> models: URDF, scenario TOML
+  PRIVATE_DEPS tomlplusplus::tomlplusplus ${URDFDOM_MODEL_LIBRARY} ${CONSOLE_BRIDGE_LIBRARY}
+  SYSTEM_INCLUDES ${URDFDOM_INCLUDE_DIR} ${URDFDOM_HEADERS_INCLUDE_DIR})
 
 # --- apps ---------------------------------------------------------------------
 add_executable(ndacatch_run apps/ndacatch_run.cpp)
@@ -54,7 +53,7 @@ add_executable(ndacatch_bench_prediction bench/bench_prediction.cpp)
 target_link_libraries(ndacatch_bench_prediction PRIVATE ndacatch_parsers)
 
 add_executable(ndacatch_bench_core bench/bench_core.cpp)
-target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning ndacatch_sim)
+target_link_libraries(ndacatch_bench_core PRIVATE ndacatch_planning ndacatch_sim ndacatch_parsers)
 
 add_executable(ndacatch_bench_vision bench/bench_vision.cpp)
 target_link_libraries(ndacatch_bench_vision PRIVATE ndacatch_vision)

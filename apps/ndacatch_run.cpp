@@ -20,6 +20,7 @@
 #include "ndacatch/kinematics/hand_model.hpp"
 #include "ndacatch/trial/scenario.hpp"
 #include "ndacatch/trial/trial.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
@@ -93,8 +94,8 @@ int main(int argc, char** argv) {
     const std::string hand_path = sc.hand_urdf.empty() ? a.urdf : sc.hand_urdf;
     const std::string arm_path = sc.arm_urdf.empty() ? a.arm_urdf : sc.arm_urdf;
     if (sc.mode == "arm" && arm_path.empty()) usage("mode \"arm\" needs --arm-urdf (or the scenario's arm_urdf)");
-    const HandModel hand = sc.mode == "arm" ? HandModel::from_arm_and_hand_files(arm_path, hand_path)
-                                            : HandModel::from_urdf_file(hand_path);
+    const HandModel hand = sc.mode == "arm" ? load_arm_hand_urdf_files(arm_path, hand_path)
+                                            : load_hand_urdf_file(hand_path);
     const auto p0 = std::chrono::steady_clock::now();
     const CatchPlan plan = plan_catch_grasps(hand, planner_options(sc));
     const double plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();

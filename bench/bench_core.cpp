@@ -14,6 +14,7 @@
 #include "ndacatch/grasp/grasp_properties.hpp"
 #include "ndacatch/grasp/jacobian.hpp"
 #include "ndacatch/grasp/manipulability.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
               "\"sigma\": %.10g",
               t_manip, t_analyze, t_gm, manipulability(G, J).sigma);
   if (argc > 2) {
-    const HandModel hand = HandModel::from_urdf_file(argv[2]);
+    const HandModel hand = load_hand_urdf_file(argv[2]);
     const auto t0 = std::chrono::steady_clock::now();
     const CatchPlan plan = plan_catch_grasps(hand, PlannerOptions{});
     const double t_plan = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

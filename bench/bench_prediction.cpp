@@ -22,6 +22,7 @@
 #include "ndacatch/vision/triangulation.hpp"
 #include "ndacatch/sim/world.hpp"
 #include "ndacatch/trial/world_scene.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const Scenario sc = load_scenario_file(argv[1]);
-  const HandModel hand = HandModel::from_urdf_file(argv[2]);
+  const HandModel hand = load_hand_urdf_file(argv[2]);
   const int flights = argc > 3 ? std::atoi(argv[3]) : 40;
   const Camera a = Camera::high_speed_default(sc.camera.width, sc.camera.height);
   const Camera b = Camera::look_at(sc.camera.stereo_eye, sc.camera.stereo_target, Eigen::Vector3d::UnitZ(),

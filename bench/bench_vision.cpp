@@ -71,116 +71,129 @@ Scene workcell() {
   return s;
 }
 
-}  // namespace
+// Microseconds one call of f takes.
+template <class F>
+double micros(F&& f) {
+  const auto a = Clock::now();
+  f();
+  return std::chrono::duration<double, std::micro>(Clock::now() - a).count();
+}
 
-int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::max(100, std::atoi(argv[1])) : 5000;
-  const Camera cam = Camera::high_speed_default();
-  Renderer renderer(cam);
-  BlobTracker tracker(cam);
+Eigen::Vector3d ball_at(int f) {
+  const double t = (f % 200) * 1e-3;  // 0.2 s of flight from the bounce, repeated
+  return Eigen::Vector3d(0.50 - 2.0 * t, 0, -0.20 + 1.6 * t - 4.905 * t * t);
+}
+
+struct Bench {
+  Camera cam = Camera::high_speed_default();
+  Renderer renderer{cam};
+  BlobTracker tracker{cam};
   Scene scene = workcell();
-  std::vector<std::uint8_t> img(renderer.image_size());
-  std::mt19937_64 rng(1);
-  const auto ball_at = [&](int f) {
-    const double t = (f % 200) * 1e-3;  // 0.2 s of flight from the bounce, repeated
-    return Eigen::Vector3d(0.50 - 2.0 * t, 0, -0.20 + 1.6 * t - 4.905 * t * t);
-  };
+  std::vector<std::uint8_t> img = std::vector<std::uint8_t>(renderer.image_size());
+  std::mt19937_64 rng{1};
+  RenderOptions noise, blur;
+  Bench() {
+    noise.noise_std = 2.0;
+    noise.rng = &rng;
+    blur.exposure = 1e-3;
+    blur.subframes = 4;
+  }
+  double render(const RenderOptions& o = {}) {
+    return micros([&] { renderer.render(scene, img.data(), img.size(), o); });
+  }
+};
 
-  std::vector<double> sharp, noisy, blurred, moving, track, acquire;
-  RenderOptions o_noise;
-  o_noise.noise_std = 2.0;
-  o_noise.rng = &rng;
-  RenderOptions o_blur;
-  o_blur.exposure = 1e-3;
-  o_blur.subframes = 4;
+struct FlightTimes {
+  std::vector<double> sharp, noisy, blurred, track, acquire;
+};
+
+// The ball in flight over the cached workcell, and the tracker on each frame.
+FlightTimes time_flight(Bench& b, int frames) {
+  FlightTimes t;
   for (int f = 0; f < frames; ++f) {
-    scene.spheres.back().center = ball_at(f);
-    auto a = Clock::now();
-    renderer.render(scene, img.data(), img.size());
-    auto b = Clock::now();
-    sharp.push_back(std::chrono::duration<double, std::micro>(b - a).count());
-
-    a = Clock::now();
-    renderer.render(scene, img.data(), img.size(), o_blur);
-    b = Clock::now();
-    blurred.push_back(std::chrono::duration<double, std::micro>(b - a).count());
-
-    a = Clock::now();
-    renderer.render(scene, img.data(), img.size(), o_noise);
-    b = Clock::now();
-    noisy.push_back(std::chrono::duration<double, std::micro>(b - a).count());
-
-    a = Clock::now();
-    const BallMeasurement m = tracker.update(img.data(), cam.width(), cam.height());
-    b = Clock::now();
-    (m.state == TrackState::Tracking ? track : acquire).push_back(std::chrono::duration<double, std::micro>(b - a).count());
+    b.scene.spheres.back().center = ball_at(f);
+    t.sharp.push_back(b.render());
+    t.blurred.push_back(b.render(b.blur));
+    t.noisy.push_back(b.render(b.noise));
+    BallMeasurement m;
+    const double us = micros([&] { m = b.tracker.update(b.img.data(), b.cam.width(), b.cam.height()); });
+    (m.state == TrackState::Tracking ? t.track : t.acquire).push_back(us);
     if (f % 10 == 0) {  // whole-frame acquisition on the same image
-      tracker.reset();
-      a = Clock::now();
-      tracker.update(img.data(), cam.width(), cam.height());
-      b = Clock::now();
-      acquire.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+      b.tracker.reset();
+      t.acquire.push_back(micros([&] { b.tracker.update(b.img.data(), b.cam.width(), b.cam.height()); }));
     }
   }
-  // The hand moving: a static primitive changes every frame.
-  const int static_before = renderer.static_renders();
-  for (int f = 0; f < std::min(frames, 1000); ++f) {
-    scene.spheres.back().center = ball_at(f);
-    scene.capsules[5].b.z() += (f % 2 ? 1e-4 : -1e-4);
-    const auto a = Clock::now();
-    renderer.render(scene, img.data(), img.size());
-    const auto b = Clock::now();
-    moving.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+  return t;
+}
+
+// The hand moving every frame: `dynamic` marks its primitives dynamic (cast
+// in their rectangles), else a static primitive changes every frame.
+std::vector<double> time_hand_moving(Bench& b, int frames, bool dynamic) {
+  if (dynamic) {
+    for (auto& c : b.scene.capsules) c.dynamic = true;
+    for (auto& p : b.scene.spheres) p.dynamic = true;
+    b.scene.boxes[2].dynamic = true;  // the palm
   }
-  const int rebuilds = renderer.static_renders() - static_before;
-  // The hand moving, its primitives marked dynamic: cast every frame in their rectangles.
-  std::vector<double> hand_dynamic;
-  for (auto& c : scene.capsules) c.dynamic = true;
-  for (auto& p : scene.spheres) p.dynamic = true;
-  scene.boxes[2].dynamic = true;  // the palm
-  for (int f = 0; f < std::min(frames, 1000); ++f) {
-    scene.spheres.back().center = ball_at(f);
-    scene.capsules[5].b.z() += (f % 2 ? 1e-4 : -1e-4);
-    const auto a = Clock::now();
-    renderer.render(scene, img.data(), img.size());
-    const auto b = Clock::now();
-    hand_dynamic.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+  std::vector<double> t;
+  for (int f = 0; f < frames; ++f) {
+    b.scene.spheres.back().center = ball_at(f);
+    b.scene.capsules[5].b.z() += (f % 2 ? 1e-4 : -1e-4);
+    t.push_back(b.render());
   }
-  // The hand moving one frame in eight (dynamic), still (static) in between:
-  // the frame it stops is cast on top of the cached layer.
-  std::vector<double> hand_toggling;
-  const int static_before_toggle = renderer.static_renders();
-  for (int f = 0; f < std::min(frames, 1000); ++f) {
+  return t;
+}
+
+// The hand moving one frame in eight (dynamic), still (static) in between:
+// the frame it stops is cast on top of the cached layer.
+std::vector<double> time_hand_toggling(Bench& b, int frames) {
+  std::vector<double> t;
+  Scene& scene = b.scene;
+  for (int f = 0; f < frames; ++f) {
     const bool moving_now = f % 8 == 0;
     scene.spheres.back().center = ball_at(f);
     if (moving_now) scene.capsules[5].b.z() += (f % 16 ? 1e-4 : -1e-4);
     for (auto& c : scene.capsules) c.dynamic = moving_now;
     for (std::size_t k = 0; k + 1 < scene.spheres.size(); ++k) scene.spheres[k].dynamic = moving_now;
     scene.boxes[2].dynamic = moving_now;
-    const auto a = Clock::now();
-    renderer.render(scene, img.data(), img.size(), o_noise);
-    const auto b = Clock::now();
-    hand_toggling.push_back(std::chrono::duration<double, std::micro>(b - a).count());
+    t.push_back(b.render(b.noise));
   }
-  const int toggle_rebuilds = renderer.static_renders() - static_before_toggle;
+  return t;
+}
 
-  const auto row = [](const char* name, const std::vector<double>& t, bool last = false) {
-    const Stats s = stats(t);
-    std::printf("  \"%s\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"n\": %zu}%s\n", name, s.median, s.p99, t.size(),
-                last ? "" : ",");
-  };
+void print_row(const char* name, const std::vector<double>& t, bool last = false) {
+  const Stats s = stats(t);
+  std::printf("  \"%s\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"n\": %zu}%s\n", name, s.median, s.p99, t.size(),
+              last ? "" : ",");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::max(100, std::atoi(argv[1])) : 5000;
+  const int hand_frames = std::min(frames, 1000);
+  Bench b;
+  const FlightTimes flight = time_flight(b, frames);
+  const int static_before = b.renderer.static_renders();
+  const std::vector<double> moving = time_hand_moving(b, hand_frames, false);
+  const int rebuilds = b.renderer.static_renders() - static_before;
+  const std::vector<double> hand_dynamic = time_hand_moving(b, hand_frames, true);
+  const int static_before_toggle = b.renderer.static_renders();
+  const std::vector<double> hand_toggling = time_hand_toggling(b, hand_frames);
+  const int toggle_rebuilds = b.renderer.static_renders() - static_before_toggle;
+
+  const Scene& scene = b.scene;
   std::printf("{\n  \"camera\": \"%dx%d gray\", \"primitives\": %zu, \"hand_moving_static_rebuilds\": %d, "
               "\"hand_toggling_static_rebuilds\": %d, \"layer_updates\": %d,\n",
-              cam.width(), cam.height(), scene.spheres.size() + scene.capsules.size() + scene.boxes.size(), rebuilds,
-              toggle_rebuilds, renderer.layer_updates());
-  row("render_sharp", sharp);
-  row("render_blur_4_subframes", blurred);
-  row("render_noise_std2", noisy);
-  row("render_hand_moving_static_rebuilt", moving);
-  row("render_hand_moving_marked_dynamic", hand_dynamic);
-  row("render_hand_moving_1_in_8_frames_noise", hand_toggling);
-  row("track_window", track);
-  row("track_acquire_full_frame", acquire, true);
+              b.cam.width(), b.cam.height(), scene.spheres.size() + scene.capsules.size() + scene.boxes.size(), rebuilds,
+              toggle_rebuilds, b.renderer.layer_updates());
+  print_row("render_sharp", flight.sharp);
+  print_row("render_blur_4_subframes", flight.blurred);
+  print_row("render_noise_std2", flight.noisy);
+  print_row("render_hand_moving_static_rebuilt", moving);
+  print_row("render_hand_moving_marked_dynamic", hand_dynamic);
+  print_row("render_hand_moving_1_in_8_frames_noise", hand_toggling);
+  print_row("track_window", flight.track);
+  print_row("track_acquire_full_frame", flight.acquire, true);
   std::printf("}\n");
   return 0;
 }

@@ -9,9 +9,15 @@ void init_jacobian(py::module_& m);
 void init_grasp_properties(py::module_& m);
 void init_manipulability(py::module_& m);
 void init_hand_model(py::module_& m);
+void init_fingertip_ik(py::module_& m);
+void init_hand_collision(py::module_& m);
+void init_urdf(py::module_& m);
 void init_catch_planner(py::module_& m);
 void init_world(py::module_& m);
-void init_vision(py::module_& m);
+void init_camera(py::module_& m);
+void init_render(py::module_& m);
+void init_blob_tracker(py::module_& m);
+void init_triangulation(py::module_& m);
 void init_trial(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -23,8 +29,14 @@ PYBIND11_MODULE(_core, m) {
   init_grasp_properties(m);
   init_manipulability(m);
   init_hand_model(m);
+  init_fingertip_ik(m);
+  init_hand_collision(m);
+  init_urdf(m);
   init_catch_planner(m);
   init_world(m);
-  init_vision(m);
+  init_camera(m);
+  init_render(m);
+  init_blob_tracker(m);
+  init_triangulation(m);
   init_trial(m);
 }

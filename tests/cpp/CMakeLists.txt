@@ -18,6 +18,6 @@ function(ndacatch_layer_tests layer)
   gtest_discover_tests(ndacatch_${layer}_tests DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(layer grasp kinematics planning sim vision estimation trial)
+foreach(layer grasp kinematics planning sim vision estimation trial parsers)
   ndacatch_layer_tests(${layer})
 endforeach()

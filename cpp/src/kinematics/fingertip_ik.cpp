@@ -55,7 +55,7 @@ IkResult fingertip_ik(const HandModel& hand, int finger, const Eigen::Vector3d& 
     throw std::invalid_argument("finger index " + std::to_string(finger) + " out of range");
   hand.check_q(q0, "q0");
   if (!point.allFinite()) throw std::invalid_argument("contact_point contains NaN or infinite values");
-  // 7e306 m made the solver's q NaN ("q contains NaN" from deep inside): no hand reaches 1 km.
+  // Far targets overflow the solver's q to NaN; no hand reaches 1 km.
   if (point.norm() > 1e3) throw std::invalid_argument("contact_point is unreachable: more than 1 km away");
   if (!normal.allFinite()) throw std::invalid_argument("normal contains NaN or infinite values");
   if (!(normal.norm() > 1e-12)) throw std::invalid_argument("normal has zero length");

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ndacatch/util/check.hpp"
+
 static_assert(sizeof(btScalar) == 8, "ndacatch needs Bullet's double-precision build (bullet-float64)");
 
 namespace ndacatch {
@@ -26,62 +28,6 @@ btQuaternion bt(const Eigen::Matrix3d& R) {
 }
 btTransform bt(const Eigen::Isometry3d& T) {
   return btTransform(bt(Eigen::Matrix3d(T.linear())), bt(Eigen::Vector3d(T.translation())));
-}
-
-void check_finite3(const Eigen::Vector3d& v, const char* name) {
-  if (!v.allFinite()) throw std::invalid_argument(std::string(name) + " contains NaN or infinite values");
-}
-
-// Beyond these the 1 ms Bullet step returns NaN (a spin of 3e88 rad/s did within a few steps);
-// a thrown ball is metres, metres per second and hundreds of rad/s.
-constexpr double kMaxPosition = 100.0, kMaxSpeed = 100.0, kMaxSpin = 1e4, kMaxGravity = 1e3;
-
-void check_bounded3(const Eigen::Vector3d& v, const char* name, double max, const char* unit) {
-  check_finite3(v, name);
-  if (v.norm() > max)
-    throw std::invalid_argument(std::string(name) + " must be at most " + std::to_string(static_cast<int>(max)) + " " +
-                                unit + " in magnitude");
-}
-
-void check_options(const WorldOptions& o) {
-  auto pos = [](double v, const char* n) {
-    if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
-  };
-  auto nonneg = [](double v, const char* n) {
-    if (!std::isfinite(v) || v < 0) throw std::invalid_argument(std::string(n) + " must be finite and >= 0");
-  };
-  pos(o.ball.radius, "ball.radius");
-  pos(o.ball.mass, "ball.mass");
-  // A ball of 8e77 m made the first steps NaN.
-  if (o.ball.radius > 1.0) throw std::invalid_argument("ball.radius must be at most 1 m");
-  if (o.ball.mass > 1e3) throw std::invalid_argument("ball.mass must be at most 1000 kg");
-  if (std::abs(o.table.top_z) > kMaxPosition) throw std::invalid_argument("table.top_z must be within 100 m");
-  nonneg(o.ball.restitution, "ball.restitution");
-  nonneg(o.ball.friction, "ball.friction");
-  nonneg(o.ball.rolling_friction, "ball.rolling_friction");
-  nonneg(o.ball.spinning_friction, "ball.spinning_friction");
-  nonneg(o.table.restitution, "table.restitution");
-  nonneg(o.table.friction, "table.friction");
-  if (o.ball.restitution > 1.0 || o.table.restitution > 1.0)
-    throw std::invalid_argument("restitution above 1 would create energy");
-  if (!std::isfinite(o.table.top_z) || !(o.table.x_max > o.table.x_min) || !(o.table.y_half > 0))
-    throw std::invalid_argument("table extents must be finite, x_max > x_min, y_half > 0");
-  pos(o.dt, "dt");
-  check_bounded3(o.gravity, "gravity", kMaxGravity, "m/s^2");
-  if (o.dt > 0.01) throw std::invalid_argument("dt must be at most 0.01 s");
-  if (!std::isfinite(o.bounce_lateral_velocity)) throw std::invalid_argument("bounce_lateral_velocity must be finite");
-  check_bounded3(o.release.position, "release.position", kMaxPosition, "m");
-  check_bounded3(o.release.velocity, "release.velocity", kMaxSpeed, "m/s");
-  check_bounded3(o.release.spin, "release.spin", kMaxSpin, "rad/s");
-  pos(o.servo.joint1_acceleration, "servo.joint1_acceleration");
-  pos(o.servo.flexion_acceleration, "servo.flexion_acceleration");
-  pos(o.servo.bandwidth_hz, "servo.bandwidth_hz");
-  pos(o.servo.damping_ratio, "servo.damping_ratio");
-  pos(o.servo.arm_linear_acceleration, "servo.arm_linear_acceleration");
-  pos(o.servo.arm_angular_acceleration, "servo.arm_angular_acceleration");
-  if (2.0 * M_PI * o.servo.bandwidth_hz * o.dt > 0.3)
-    // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
-    throw std::invalid_argument("servo.bandwidth_hz too high for dt: needs 2 pi f dt <= 0.3");
 }
 
 btCollisionShape* make_shape(const Primitive& p) {
@@ -138,6 +84,46 @@ void servo(btMultiBody& mb, JointReference& ref, const std::vector<int>& links, 
 
 }  // namespace
 
+// A thrown ball is metres, metres per second and hundreds of rad/s; far
+// beyond these the 1 ms Bullet step returns NaN.
+constexpr double kMaxPosition = 100.0, kMaxSpeed = 100.0, kMaxSpin = 1e4, kMaxGravity = 1e3;
+
+// Limits a catching experiment can use: a ball the hand can close around
+// (5 mm to 0.2 m in radius, at most 10 kg), coefficients in their physical
+// ranges, the ball's state and the table within kMax*.
+void validate(const WorldOptions& o, const std::string& key_prefix) {
+  const auto key = [&](const char* k) { return key_prefix + k; };
+  check::in_open_closed(o.ball.radius, 0.005, 0.2, key("ball.radius"), " m");
+  check::in_open_closed(o.ball.mass, 0.0, 10.0, key("ball.mass"), " kg");
+  check::in_closed(o.ball.restitution, 0.0, 1.0, key("ball.restitution"));  // above 1 would create energy
+  check::nonnegative(o.ball.friction, key("ball.friction"));
+  check::nonnegative(o.ball.rolling_friction, key("ball.rolling_friction"));
+  check::nonnegative(o.ball.spinning_friction, key("ball.spinning_friction"));
+  const TableParams& t = o.table;
+  check::in_closed(t.top_z, -kMaxPosition, kMaxPosition, key("table.top_z"), " m");
+  check::in_closed(t.x_min, -kMaxPosition, kMaxPosition, key("table.x_min"), " m");
+  check::in_open_closed(t.x_max, t.x_min, kMaxPosition, key("table.x_max"), " m");  // above x_min
+  check::in_open_closed(t.y_half, 0.0, kMaxPosition, key("table.y_half"), " m");
+  check::in_closed(t.backdrop_y, -kMaxPosition, kMaxPosition, key("table.backdrop_y"), " m");
+  check::in_closed(t.restitution, 0.0, 1.0, key("table.restitution"));
+  check::nonnegative(t.friction, key("table.friction"));
+  check::magnitude_at_most(o.release.position, kMaxPosition, key("release.position"), " m");
+  check::magnitude_at_most(o.release.velocity, kMaxSpeed, key("release.velocity"), " m/s");
+  check::magnitude_at_most(o.release.spin, kMaxSpin, key("release.spin"), " rad/s");
+  check::in_open_closed(o.dt, 0.0, 0.01, key("dt"), " s");
+  check::magnitude_at_most(o.gravity, kMaxGravity, key("gravity"), " m/s^2");
+  check::number(o.bounce_lateral_velocity, key("bounce_lateral_velocity"));
+  const ServoParams& v = o.servo;
+  check::positive(v.joint1_acceleration, key("servo.joint1_acceleration"));
+  check::positive(v.flexion_acceleration, key("servo.flexion_acceleration"));
+  check::positive(v.damping_ratio, key("servo.damping_ratio"));
+  check::positive(v.arm_linear_acceleration, key("servo.arm_linear_acceleration"));
+  check::positive(v.arm_angular_acceleration, key("servo.arm_angular_acceleration"));
+  // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
+  check::in_open_closed(v.bandwidth_hz, 0.0, 0.3 / (2.0 * M_PI * o.dt), key("servo.bandwidth_hz"),
+                        " Hz (2 pi f dt <= 0.3)");
+}
+
 // Everything Bullet, owned here and destroyed in reverse order.
 struct World::Bullet {
   btDefaultCollisionConfiguration config;
@@ -170,7 +156,7 @@ struct World::Bullet {
 };
 
 World::World(const HandModel& hand, WorldOptions options) : hand_(hand), options_(std::move(options)) {
-  check_options(options_);
+  validate(options_);
   if (options_.q_initial.size() == 0) {
     const Eigen::MatrixX2d L = hand_.joint_limits();
     options_.q_initial = (L.col(0) + L.col(1)) / 2;
@@ -183,18 +169,26 @@ World::World(const HandModel& hand, WorldOptions options) : hand_(hand), options
 
 World::~World() = default;
 
+namespace {
+btVector3 inertia_diag(const HandLink& L) { return btVector3(L.inertia(0, 0), L.inertia(1, 1), L.inertia(2, 2)); }
+}  // namespace
+
 void World::build() {
   bt_ = std::make_unique<Bullet>();
-  auto& w = *bt_->world;
-  w.setGravity(bt(options_.gravity));
+  bt_->world->setGravity(bt(options_.gravity));
+  build_hand();
+  build_colliders();
+  build_joint_limits();
+  build_ball_and_backdrop();
+}
+
+// The hand: the root link is the fixed base; links keep their URDF order
+// (parents first), Bullet link i is HandModel link i + 1. Each Bullet link
+// frame sits at the link's centre of mass with the URDF link's orientation
+// (the inertia tensor's diagonal is used: exact for principal-axis links).
+void World::build_hand() {
   const auto& links = hand_.links();
   const int n_links = static_cast<int>(links.size()) - 1;
-
-  // The hand: the root link is the fixed base; links keep their URDF order
-  // (parents first), Bullet link i is HandModel link i + 1. Each Bullet link
-  // frame sits at the link's centre of mass with the URDF link's orientation
-  // (the inertia tensor's diagonal is used: exact for principal-axis links).
-  auto inertia_diag = [](const HandLink& L) { return btVector3(L.inertia(0, 0), L.inertia(1, 1), L.inertia(2, 2)); };
   bt_->hand = std::make_unique<btMultiBody>(n_links, 0.0, inertia_diag(links[0]), true, false);
   btMultiBody& mb = *bt_->hand;
   mb.setBaseWorldTransform(bt(Eigen::Isometry3d(hand_.base() * Eigen::Translation3d(links[0].com))));
@@ -226,10 +220,14 @@ void World::build() {
   mb.setHasSelfCollision(false);  // the planner keeps fingers apart; palm-finger contact is not modelled
   mb.setLinearDamping(0.0);
   mb.setAngularDamping(0.0);
-  w.addMultiBody(&mb);
+  bt_->world->addMultiBody(&mb);
+}
 
-  // Colliders: a compound of the link's primitives, placed relative to its COM.
-  for (int l = 0; l <= n_links; ++l) {
+// Colliders: a compound of the link's primitives, placed relative to its COM.
+void World::build_colliders() {
+  btMultiBody& mb = *bt_->hand;
+  const auto& links = hand_.links();
+  for (int l = 0; l < static_cast<int>(links.size()); ++l) {
     const HandLink& L = links[l];
     if (L.collisions.empty()) continue;
     auto* compound = new btCompoundShape();
@@ -241,20 +239,25 @@ void World::build() {
     col->setFriction(options_.ball.friction);
     col->setRestitution(0.0);
     col->setUserIndex(l);
-    w.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
-                         btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    bt_->world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     if (l == 0) mb.setBaseCollider(col.get());
     else mb.getLink(l - 1).m_collider = col.get();
     bt_->colliders.push_back(std::move(col));
   }
+}
 
-  // Joint limits (constraint rows only when a limit is reached).
-  const auto& joints = hand_.joints();
-  for (int j = 0; j < hand_.n_joints(); ++j) {
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, joint_link_[j], joints[j].lower, joints[j].upper);
-    w.addMultiBodyConstraint(limit.get());
+// Joint limits (constraint rows only when a limit is reached) and the servo
+// references, finger joints and arm joints.
+void World::build_joint_limits() {
+  btMultiBody& mb = *bt_->hand;
+  const auto add_limit = [&](int link, double lower, double upper) {
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, link, lower, upper);
+    bt_->world->addMultiBodyConstraint(limit.get());
     bt_->constraints.push_back(std::move(limit));
-  }
+  };
+  const auto& joints = hand_.joints();
+  for (int j = 0; j < hand_.n_joints(); ++j) add_limit(joint_link_[j], joints[j].lower, joints[j].upper);
   Eigen::VectorXd a_max(hand_.n_joints());
   for (const auto& F : hand_.fingers())
     for (std::size_t k = 0; k < F.joints.size(); ++k)
@@ -266,13 +269,14 @@ void World::build() {
   Eigen::VectorXd arm_a_max(hand_.n_arm_joints());
   for (int k = 0; k < hand_.n_arm_joints(); ++k) {
     arm_a_max(k) = arm[k].prismatic ? options_.servo.arm_linear_acceleration : options_.servo.arm_angular_acceleration;
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, arm_link_[k], LA(k, 0), LA(k, 1));
-    w.addMultiBodyConstraint(limit.get());
-    bt_->constraints.push_back(std::move(limit));
+    add_limit(arm_link_[k], LA(k, 0), LA(k, 1));
   }
   arm_reference_ = JointReference(LA.col(0), LA.col(1), hand_.arm_velocity_limits(), arm_a_max);
+}
 
-  // The backdrop (the table is not a Bullet body: see table_bounce.hpp).
+// The backdrop and the ball (the table is not a Bullet body: see table_bounce.hpp).
+void World::build_ball_and_backdrop() {
+  auto& w = *bt_->world;
   auto make_static = [&](const Eigen::Vector3d& half, const Eigen::Vector3d& center, double restitution,
                          double friction, int id) {
     btCollisionShape* shape = bt_->own(new btBoxShape(bt(half)));
@@ -365,9 +369,9 @@ void World::resolve_table() {
 }
 
 void World::set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, const Eigen::Vector3d& spin) {
-  check_bounded3(position, "position", kMaxPosition, "m");
-  check_bounded3(velocity, "velocity", kMaxSpeed, "m/s");
-  check_bounded3(spin, "spin", kMaxSpin, "rad/s");
+  check::magnitude_at_most(position, kMaxPosition, "position", " m");
+  check::magnitude_at_most(velocity, kMaxSpeed, "velocity", " m/s");
+  check::magnitude_at_most(spin, kMaxSpin, "spin", " rad/s");
   btTransform T;
   T.setIdentity();
   T.setOrigin(bt(position));

@@ -1,6 +1,7 @@
 #include "ndacatch/util/check.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ndacatch::check {
@@ -33,5 +34,9 @@ void tolerance(double rtol, const char* name) {
     throw std::invalid_argument(std::string(name) + " must be in (0, 1), got " +
                                 std::to_string(rtol));
 }
+
+void fail(const std::string& name, const std::string& what) { throw std::invalid_argument(name + " " + what); }
+
+std::string bound(double x) { return (std::ostringstream() << x).str(); }
 
 }  // namespace ndacatch::check

@@ -12,11 +12,6 @@ namespace {
 
 constexpr int kMaxSize = 1 << 14;  // guards against absurd buffers (16384 px a side)
 
-void positive(double x, const char* name) {
-  if (!std::isfinite(x) || x <= 0)
-    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " + std::to_string(x));
-}
-
 void image_size(int n, const char* name) {
   if (n <= 0 || n > kMaxSize)
     throw std::invalid_argument(std::string(name) + " must be in [1, " + std::to_string(kMaxSize) +
@@ -36,10 +31,10 @@ Eigen::Vector2d SphereImage::half_extent() const {
 Camera::Camera(double fx, double fy, double cx, double cy, int width, int height,
                const Eigen::Isometry3d& pose, bool color)
     : fx_(fx), fy_(fy), cx_(cx), cy_(cy), width_(width), height_(height), color_(color), pose_(pose) {
-  positive(fx, "fx");
-  positive(fy, "fy");
-  if (!std::isfinite(cx)) throw std::invalid_argument("cx must be finite");
-  if (!std::isfinite(cy)) throw std::invalid_argument("cy must be finite");
+  check::positive(fx, "fx");
+  check::positive(fy, "fy");
+  check::number(cx, "cx");
+  check::number(cy, "cy");
   image_size(width, "width");
   image_size(height, "height");
   check::finite(pose.matrix(), "pose");
@@ -58,7 +53,7 @@ Camera Camera::look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target
   check::finite(up, "up");
   image_size(width, "width");
   image_size(height, "height");
-  // From 1e-6 rad: a subnormal fov_y gave an infinite focal length, reported as "fx".
+  // From 1e-6 rad: a subnormal fov_y would give an infinite focal length.
   if (!std::isfinite(fov_y) || fov_y < 1e-6 || fov_y >= M_PI)
     throw std::invalid_argument("fov_y must be in [1e-6, pi) rad, got " + std::to_string(fov_y));
   const Eigen::Vector3d forward = target - eye;
@@ -128,7 +123,7 @@ Ray Camera::ray(double u, double v) const {
 
 SphereImage Camera::sphere_image(const Eigen::Vector3d& center, double radius) const {
   check::finite(center, "center");
-  positive(radius, "radius");
+  check::positive(radius, "radius");
   SphereImage s;
   const Eigen::Vector3d C = inv_ * center;
   // Entirely in front (z > r) is exactly when the tangent cone cuts the image

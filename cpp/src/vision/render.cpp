@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ndacatch/util/check.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -30,38 +32,29 @@ struct Name {
   }
 };
 
-void finite3(const Eigen::Vector3d& v, const Name& name) {
-  if (!v.allFinite()) throw std::invalid_argument(name.str() + " contains NaN or infinite values");
-}
-
 void color_range(const Eigen::Vector3d& c, const Name& name) {
-  finite3(c, name);
-  if (c.minCoeff() < 0 || c.maxCoeff() > 255) throw std::invalid_argument(name.str() + " must be in [0, 255]");
-}
-
-void positive(double x, const Name& name) {
-  if (!std::isfinite(x) || x <= 0) throw std::invalid_argument(name.str() + " must be finite and > 0");
+  check::finite3(c, name);
+  if (c.minCoeff() < 0 || c.maxCoeff() > 255) check::fail(name.str(), "must be in [0, 255]");
 }
 
 void validate(const Scene& s) {
-  color_range(s.background, {nullptr, 0, "background"});
-  finite3(s.light_direction, {nullptr, 0, "light_direction"});
+  color_range(s.background, Name{nullptr, 0, "background"});
+  check::finite3(s.light_direction, Name{nullptr, 0, "light_direction"});
   if (s.light_direction.norm() < 1e-12) throw std::invalid_argument("scene.light_direction must be non-zero");
-  if (!std::isfinite(s.ambient) || s.ambient < 0 || s.ambient > 1)
-    throw std::invalid_argument("scene.ambient must be in [0, 1]");
+  check::in_closed(s.ambient, 0.0, 1.0, "scene.ambient");
   for (std::size_t i = 0; i < s.spheres.size(); ++i) {
     const Sphere& p = s.spheres[i];
-    finite3(p.center, {"spheres", i, "center"});
-    positive(p.radius, {"spheres", i, "radius"});
-    color_range(p.color, {"spheres", i, "color"});
-    finite3(p.velocity, {"spheres", i, "velocity"});
+    check::finite3(p.center, Name{"spheres", i, "center"});
+    check::positive(p.radius, Name{"spheres", i, "radius"});
+    color_range(p.color, Name{"spheres", i, "color"});
+    check::finite3(p.velocity, Name{"spheres", i, "velocity"});
   }
   for (std::size_t i = 0; i < s.capsules.size(); ++i) {
     const Capsule& p = s.capsules[i];
-    finite3(p.a, {"capsules", i, "a"});
-    finite3(p.b, {"capsules", i, "b"});
-    positive(p.radius, {"capsules", i, "radius"});
-    color_range(p.color, {"capsules", i, "color"});
+    check::finite3(p.a, Name{"capsules", i, "a"});
+    check::finite3(p.b, Name{"capsules", i, "b"});
+    check::positive(p.radius, Name{"capsules", i, "radius"});
+    color_range(p.color, Name{"capsules", i, "color"});
   }
   for (std::size_t i = 0; i < s.boxes.size(); ++i) {
     const Box& p = s.boxes[i];
@@ -70,9 +63,9 @@ void validate(const Scene& s) {
     const Eigen::Matrix3d R = p.pose.linear();
     if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6)
       throw std::invalid_argument(Name{"boxes", i, "pose"}.str() + " rotation must be orthonormal");
-    finite3(p.size, {"boxes", i, "size"});
+    check::finite3(p.size, Name{"boxes", i, "size"});
     if (p.size.minCoeff() <= 0) throw std::invalid_argument(Name{"boxes", i, "size"}.str() + " must be > 0");
-    color_range(p.color, {"boxes", i, "color"});
+    color_range(p.color, Name{"boxes", i, "color"});
   }
 }
 
@@ -637,21 +630,55 @@ void Renderer::sync_work_depth(const Layer& active) {
   work_dirty_.clear();
 }
 
-void Renderer::render(const Scene& scene, std::uint8_t* out, std::size_t out_size, const RenderOptions& opt) {
+namespace {
+
+void check_options(std::size_t out_size, std::size_t image_size, const std::uint8_t* out, const RenderOptions& opt) {
   if (!out) throw std::invalid_argument("out must not be null");
-  if (out_size != image_size())
-    throw std::invalid_argument("out_size must be width * height * channels = " + std::to_string(image_size()) +
+  if (out_size != image_size)
+    throw std::invalid_argument("out_size must be width * height * channels = " + std::to_string(image_size) +
                                 ", got " + std::to_string(out_size));
-  if (!std::isfinite(opt.noise_std) || opt.noise_std < 0)
-    throw std::invalid_argument("noise_std must be finite and >= 0");
+  check::nonnegative(opt.noise_std, "noise_std");
   if (opt.noise_std > 0 && !opt.rng) throw std::invalid_argument("noise_std > 0 needs an rng");
-  if (!std::isfinite(opt.exposure) || opt.exposure < 0) throw std::invalid_argument("exposure must be finite and >= 0");
+  check::nonnegative(opt.exposure, "exposure");
   if (opt.exposure > 0 && (opt.subframes < 1 || opt.subframes > 64))
     throw std::invalid_argument("subframes must be in [1, 64]");
-  validate(scene);
+}
 
-  // The static layer: the active one, the other cached one, the base plus
-  // additions, or a new base.
+bool any_dynamic(const Scene& scene) {
+  const auto dynamic = [](const auto& p) { return p.dynamic; };
+  return std::any_of(scene.spheres.begin(), scene.spheres.end(), dynamic) ||
+         std::any_of(scene.capsules.begin(), scene.capsules.end(), dynamic) ||
+         std::any_of(scene.boxes.begin(), scene.boxes.end(), dynamic);
+}
+
+}  // namespace
+
+void Renderer::render(const Scene& scene, std::uint8_t* out, std::size_t out_size, const RenderOptions& opt) {
+  check_options(out_size, image_size(), out, opt);
+  validate(scene);
+  const Layer& layer = static_layer(scene);
+  const int S = opt.exposure > 0 ? opt.subframes : 1;
+  // Noise is added while copying the static layer and while drawing the
+  // dynamic primitives (after the blur's averaging, with blur).
+  const std::int8_t* noise = opt.noise_std > 0 ? frame_noise(out_size, opt.noise_std, *opt.rng) : nullptr;
+  if (noise && S == 1)
+    add_noise_span(layer.image.data(), noise, out, out_size);
+  else
+    std::memcpy(out, layer.image.data(), layer.image.size());
+  if (opt.ids) std::memcpy(opt.ids, layer.ids.data(), layer.ids.size() * sizeof(std::int32_t));
+  if (any_dynamic(scene)) {
+    sync_work_depth(layer);
+    if (S == 1)
+      draw_dynamic(scene, out, opt.ids, noise);
+    else
+      draw_dynamic_blurred(scene, layer, out, opt);
+  }
+  if (noise && S > 1) add_noise_span(out, noise, out, out_size);
+}
+
+// The static layer of the frame: the active one, the other cached one, the
+// base plus additions, or a new base.
+const Renderer::Layer& Renderer::static_layer(const Scene& scene) {
   const Layer& current = top_active_ ? top_ : base_;
   if (!layer_matches(scene, current.valid, current.key)) {
     extra_spheres_.clear();
@@ -672,92 +699,85 @@ void Renderer::render(const Scene& scene, std::uint8_t* out, std::size_t out_siz
       render_base(scene);
     }
   }
-  const Layer& layer = top_active_ ? top_ : base_;
-  const int S = opt.exposure > 0 ? opt.subframes : 1;
-  // Noise is added while copying the static layer and while drawing the
-  // dynamic primitives (after the blur's averaging, with blur).
-  const std::int8_t* noise = opt.noise_std > 0 ? frame_noise(out_size, opt.noise_std, *opt.rng) : nullptr;
-  if (noise && S == 1)
-    add_noise_span(layer.image.data(), noise, out, out_size);
-  else
-    std::memcpy(out, layer.image.data(), layer.image.size());
-  if (opt.ids) std::memcpy(opt.ids, layer.ids.data(), layer.ids.size() * sizeof(std::int32_t));
+  return top_active_ ? top_ : base_;
+}
 
-  bool any_dynamic = false;
-  for (const auto& p : scene.spheres) any_dynamic = any_dynamic || p.dynamic;
-  for (const auto& p : scene.capsules) any_dynamic = any_dynamic || p.dynamic;
-  for (const auto& p : scene.boxes) any_dynamic = any_dynamic || p.dynamic;
-  if (any_dynamic) {
-    sync_work_depth(layer);
-    const int C = camera_.channels(), W = camera_.width();
-    const Shade sh{(camera_.world_to_camera().linear() * scene.light_direction).normalized(), scene.ambient, C};
-    if (S == 1) {
-      Target tg{W, C, work_depth_.data(), out, opt.ids, noise};
-      for (const auto& p : scene.boxes)
-        if (p.dynamic) {
-          const Rect r = box_rect(camera_, p);
-          work_dirty_.push_back(r);
-          draw_box(camera_, p, r, tg, xs_, ys_, sh);
-        }
-      for (const auto& p : scene.capsules)
-        if (p.dynamic) {
-          const Rect r = capsule_rect(camera_, p);
-          work_dirty_.push_back(r);
-          draw_capsule(camera_, p, r, tg, xs_, ys_, sh);
-        }
-      for (const auto& p : scene.spheres)
-        if (p.dynamic) {
-          const Rect r = sphere_rect(camera_, p.center, p.radius);
-          work_dirty_.push_back(r);
-          draw_sphere(camera_, p.center, p.radius, p.color, p.id, r, tg, xs_, ys_, sh);
-        }
-    } else {
-      // Exposure blur: S sharp sub-frames over the rectangle holding every
-      // dynamic primitive during the exposure, averaged.
-      const double half_exposure = 0.5 * opt.exposure;
-      Rect u;
-      for (const auto& p : scene.spheres)
-        if (p.dynamic) {
-          u = unite(u, sphere_rect(camera_, p.center - half_exposure * p.velocity, p.radius));
-          u = unite(u, sphere_rect(camera_, p.center + half_exposure * p.velocity, p.radius));
-        }
-      for (const auto& p : scene.capsules) if (p.dynamic) u = unite(u, capsule_rect(camera_, p));
-      for (const auto& p : scene.boxes) if (p.dynamic) u = unite(u, box_rect(camera_, p));
-      if (!u.empty()) {
-        const std::size_t rw = static_cast<std::size_t>(u.w()) * C;
-        blur_sum_.assign(rw * u.h(), 0);
-        work_dirty_.push_back(u);
-        for (int s = 0; s < S; ++s) {
-          if (s > 0) {
-            copy_rect(u, W, C, layer.image.data(), out);
-            copy_rect(u, W, 1, layer.depth.data(), work_depth_.data());
-          }
-          Target tg{W, C, work_depth_.data(), out, opt.ids && s == S / 2 ? opt.ids : nullptr};
-          const double dt = opt.exposure * ((s + 0.5) / S - 0.5);
-          for (const auto& p : scene.boxes) if (p.dynamic) draw_box(camera_, p, box_rect(camera_, p), tg, xs_, ys_, sh);
-          for (const auto& p : scene.capsules)
-            if (p.dynamic) draw_capsule(camera_, p, capsule_rect(camera_, p), tg, xs_, ys_, sh);
-          for (const auto& p : scene.spheres)
-            if (p.dynamic) {
-              const Eigen::Vector3d c = p.center + dt * p.velocity;
-              draw_sphere(camera_, c, p.radius, p.color, p.id, sphere_rect(camera_, c, p.radius), tg, xs_, ys_, sh);
-            }
-          for (int j = u.y0; j < u.y1; ++j) {
-            const std::uint8_t* o = out + (static_cast<std::size_t>(j) * W + u.x0) * C;
-            std::uint16_t* sum = blur_sum_.data() + static_cast<std::size_t>(j - u.y0) * rw;
-            for (std::size_t k = 0; k < rw; ++k) sum[k] += o[k];
-          }
-        }
-        const float scale = 1.0f / S;
-        for (int j = u.y0; j < u.y1; ++j) {
-          std::uint8_t* o = out + (static_cast<std::size_t>(j) * W + u.x0) * C;
-          const std::uint16_t* sum = blur_sum_.data() + static_cast<std::size_t>(j - u.y0) * rw;
-          for (std::size_t k = 0; k < rw; ++k) o[k] = to_u8(sum[k] * scale);
-        }
+// The dynamic primitives, sharp, over the static layer already in `out`.
+void Renderer::draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise) {
+  const int C = camera_.channels();
+  const Shade sh{(camera_.world_to_camera().linear() * scene.light_direction).normalized(), scene.ambient, C};
+  Target tg{camera_.width(), C, work_depth_.data(), out, ids, noise};
+  for (const auto& p : scene.boxes)
+    if (p.dynamic) {
+      const Rect r = box_rect(camera_, p);
+      work_dirty_.push_back(r);
+      draw_box(camera_, p, r, tg, xs_, ys_, sh);
+    }
+  for (const auto& p : scene.capsules)
+    if (p.dynamic) {
+      const Rect r = capsule_rect(camera_, p);
+      work_dirty_.push_back(r);
+      draw_capsule(camera_, p, r, tg, xs_, ys_, sh);
+    }
+  for (const auto& p : scene.spheres)
+    if (p.dynamic) {
+      const Rect r = sphere_rect(camera_, p.center, p.radius);
+      work_dirty_.push_back(r);
+      draw_sphere(camera_, p.center, p.radius, p.color, p.id, r, tg, xs_, ys_, sh);
+    }
+}
+
+// The rectangle holding every dynamic primitive during the exposure.
+Renderer::Rect Renderer::exposure_rect(const Scene& scene, double exposure) const {
+  const double half_exposure = 0.5 * exposure;
+  Rect u;
+  for (const auto& p : scene.spheres)
+    if (p.dynamic) {
+      u = unite(u, sphere_rect(camera_, p.center - half_exposure * p.velocity, p.radius));
+      u = unite(u, sphere_rect(camera_, p.center + half_exposure * p.velocity, p.radius));
+    }
+  for (const auto& p : scene.capsules) if (p.dynamic) u = unite(u, capsule_rect(camera_, p));
+  for (const auto& p : scene.boxes) if (p.dynamic) u = unite(u, box_rect(camera_, p));
+  return u;
+}
+
+// Exposure blur: S sharp sub-frames over exposure_rect, averaged.
+void Renderer::draw_dynamic_blurred(const Scene& scene, const Layer& layer, std::uint8_t* out,
+                                    const RenderOptions& opt) {
+  const Rect u = exposure_rect(scene, opt.exposure);
+  if (u.empty()) return;
+  const int C = camera_.channels(), W = camera_.width(), S = opt.subframes;
+  const Shade sh{(camera_.world_to_camera().linear() * scene.light_direction).normalized(), scene.ambient, C};
+  const std::size_t rw = static_cast<std::size_t>(u.w()) * C;
+  blur_sum_.assign(rw * u.h(), 0);
+  work_dirty_.push_back(u);
+  for (int s = 0; s < S; ++s) {
+    if (s > 0) {
+      copy_rect(u, W, C, layer.image.data(), out);
+      copy_rect(u, W, 1, layer.depth.data(), work_depth_.data());
+    }
+    Target tg{W, C, work_depth_.data(), out, opt.ids && s == S / 2 ? opt.ids : nullptr};
+    const double dt = opt.exposure * ((s + 0.5) / S - 0.5);
+    for (const auto& p : scene.boxes) if (p.dynamic) draw_box(camera_, p, box_rect(camera_, p), tg, xs_, ys_, sh);
+    for (const auto& p : scene.capsules)
+      if (p.dynamic) draw_capsule(camera_, p, capsule_rect(camera_, p), tg, xs_, ys_, sh);
+    for (const auto& p : scene.spheres)
+      if (p.dynamic) {
+        const Eigen::Vector3d c = p.center + dt * p.velocity;
+        draw_sphere(camera_, c, p.radius, p.color, p.id, sphere_rect(camera_, c, p.radius), tg, xs_, ys_, sh);
       }
+    for (int j = u.y0; j < u.y1; ++j) {
+      const std::uint8_t* o = out + (static_cast<std::size_t>(j) * W + u.x0) * C;
+      std::uint16_t* sum = blur_sum_.data() + static_cast<std::size_t>(j - u.y0) * rw;
+      for (std::size_t k = 0; k < rw; ++k) sum[k] += o[k];
     }
   }
-  if (noise && S > 1) add_noise_span(out, noise, out, out_size);
+  const float scale = 1.0f / S;
+  for (int j = u.y0; j < u.y1; ++j) {
+    std::uint8_t* o = out + (static_cast<std::size_t>(j) * W + u.x0) * C;
+    const std::uint16_t* sum = blur_sum_.data() + static_cast<std::size_t>(j - u.y0) * rw;
+    for (std::size_t k = 0; k < rw; ++k) o[k] = to_u8(sum[k] * scale);
+  }
 }
 
 void render(const Camera& camera, const Scene& scene, std::uint8_t* out, std::size_t out_size,

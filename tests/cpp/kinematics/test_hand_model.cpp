@@ -8,13 +8,14 @@
 #include "ndacatch/grasp/grasp_matrix.hpp"
 #include "ndacatch/kinematics/hand_collision.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
 namespace {
 
 const HandModel& nda() {
-  static const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
   return hand;
 }
 
@@ -26,19 +27,14 @@ Eigen::VectorXd random_q(const HandModel& h, std::mt19937& rng) {
   return q;
 }
 
-// A minimal two-link hand, edited into malformed variants by the tests.
-std::string tiny(const std::string& joint2_type = "revolute", const std::string& extra = "",
-                 bool tip_sphere = true) {
-  return std::string(R"(<robot name="tiny">
-  <link name="palm"/>
-  <link name="a"/>
-  <link name="f_tip">)") +
-         (tip_sphere ? R"(<collision><geometry><sphere radius="0.01"/></geometry></collision>)" : "") + R"(</link>
-  <joint name="j1" type="revolute"><parent link="palm"/><child link="a"/><axis xyz="0 0 1"/>
-    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-  <joint name="j2" type=")" + joint2_type + R"("><parent link="a"/><child link="f_tip"/>
-    <origin xyz="0.1 0 0"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-)" + extra + "</robot>";
+template <class F>
+std::string message_of(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 }  // namespace
@@ -162,82 +158,54 @@ TEST(FingertipIk, UnreachableIsAClearFailure) {
   EXPECT_THROW(fingertip_ik(h, 0, Eigen::Vector3d(NAN, 0, 0), Eigen::Vector3d::UnitX(), q0), std::invalid_argument);
 }
 
-TEST(HandModel, DeepOrEntityLadenXmlIsRejectedBeforeParsing) {
-  // 200000 nested tags overflowed TinyXML's recursive parser (a segfault).
-  std::string deep = "<robot name='x'>";
-  for (int i = 0; i < 200000; ++i) deep += "<a x='/>'>";
-  EXPECT_THROW(
-      {
-        try {
-          HandModel::from_urdf_string(deep);
-        } catch (const std::invalid_argument& e) {
-          EXPECT_NE(std::string(e.what()).find("nested more than"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      std::invalid_argument);
-  const std::string bomb = "<?xml version='1.0'?><!DOCTYPE r [<!ENTITY a 'aaaaaaaaaa'>"
-                           "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'>]><robot name='&b;'/>";
-  try {
-    HandModel::from_urdf_string(bomb);
-    ADD_FAILURE() << "a DOCTYPE was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("DOCTYPE"), std::string::npos) << e.what();
-  }
-  // Comments, processing instructions, quoted '>' and self-closing tags do not count as depth.
-  std::string ok = "<?xml version='1.0'?><!-- <<<< -->" + tiny();
-  for (int i = 0; i < 500; ++i) ok.insert(ok.find("<link name=\"a\"/>"), "<!-- c --><b x='>'/>");
-  EXPECT_NO_THROW(HandModel::from_urdf_string(ok));
-}
-
-TEST(HandModel, MalformedUrdfsAreClearErrors) {
-  auto message = [](const std::string& xml) {
-    try {
-      HandModel::from_urdf_string(xml);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NO_THROW(HandModel::from_urdf_string(tiny()));
-  EXPECT_NE(message(tiny("floating")).find("must be revolute"), std::string::npos);
-  EXPECT_NE(message(tiny("revolute", "", false)).find("no fingertip"), std::string::npos);
-  // A joint naming a link that does not exist.
-  EXPECT_NE(message(tiny("revolute", R"(<joint name="j3" type="fixed"><parent link="a"/><child link="ghost"/></joint>)"))
-                .find("ghost"),
-            std::string::npos);
-  // A loop: f_tip gets a second parent.
-  EXPECT_NE(message(tiny("revolute", R"(<joint name="j3" type="fixed"><parent link="palm"/><child link="f_tip"/></joint>)"))
-                .find("twice"),
-            std::string::npos);
-  // urdfdom logs a bad number and carries on with 0 in its place: the loader must not.
-  std::string bad_mass = tiny();
-  bad_mass.replace(bad_mass.find(R"(<link name="palm"/>)"), 19,
-                   R"(<link name="palm"><inertial><mass value="abc"/>)"
-                   R"(<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)");
-  EXPECT_NE(message(bad_mass).find("mass [abc] is not a float"), std::string::npos) << message(bad_mass);
-  // A loop away from the root: j1 hangs link a below f_tip, its own descendant. urdfdom builds
-  // that, and the walk from the root used to drop a and f_tip silently.
-  std::string detached = tiny("revolute", R"(<link name="b"/><joint name="j0" type="fixed"><parent link="palm"/><child link="b"/></joint>)");
-  detached.replace(detached.find(R"(<parent link="palm"/><child link="a"/>)"), 21, R"(<parent link="f_tip"/>)");
-  EXPECT_NE(message(detached).find("not connected to the root"), std::string::npos) << message(detached);
-  // Physically impossible values were accepted: a negative mass, a negative fingertip radius,
-  // an origin 1e308 m away (its kinematics overflow to inf).
-  std::string neg_mass = bad_mass;
-  neg_mass.replace(neg_mass.find("abc"), 3, "-1");
-  EXPECT_NE(message(neg_mass).find("negative mass"), std::string::npos) << message(neg_mass);
-  std::string neg_radius = tiny();
-  neg_radius.replace(neg_radius.find("radius=\"0.01\""), 13, "radius=\"-0.01\"");
-  EXPECT_NE(message(neg_radius).find("'f_tip' collision size must be positive"), std::string::npos)
-      << message(neg_radius);
-  std::string far = tiny();
-  far.replace(far.find("xyz=\"0.1 0 0\""), 13, "xyz=\"1e308 0 0\"");
-  EXPECT_NE(message(far).find("joint 'j2' origin"), std::string::npos) << message(far);
-  EXPECT_NE(message("<robot name='x'><link name='a'/>").find("malformed URDF"), std::string::npos);
-  EXPECT_NE(message("not xml at all").find("malformed URDF"), std::string::npos);
-  EXPECT_THROW(HandModel::from_urdf_file("/nonexistent.urdf"), std::invalid_argument);
+TEST(HandModel, BadLookupsAndJointVectorsAreClearErrors) {
   EXPECT_THROW(nda().link_index("nope"), std::invalid_argument);
   EXPECT_THROW(nda().link_poses(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+TEST(HandModel, BuildsFromAPlainDescription) {
+  // palm -> a (revolute z) -> f_tip (prismatic y, a sphere of 1 cm at 2 cm along x).
+  HandDescription d;
+  d.name = "plain";
+  d.links.resize(3);
+  d.links[0].name = "palm";
+  d.links[1].name = "a";
+  d.links[1].parent = 0;
+  d.links[1].joint = 0;
+  d.links[2].name = "f_tip";
+  d.links[2].parent = 1;
+  d.links[2].joint = 1;
+  d.links[2].origin.translation() << 0.1, 0, 0;
+  d.links[2].axis = Eigen::Vector3d::UnitY();
+  d.links[2].mass = 0.2;
+  Primitive tip;
+  tip.radius = 0.01;
+  tip.origin.translation() << 0.02, 0, 0;
+  d.links[2].collisions.push_back(tip);
+  d.joints.resize(2);
+  d.joints[0] = {"j1", -1, -1, -1.0, 1.0, 1.0, 1.0, false};
+  d.joints[1] = {"j2", -1, -1, -0.05, 0.05, 1.0, 1.0, true};
+  const HandModel h(d);
+  EXPECT_EQ(h.name(), "plain");
+  ASSERT_EQ(h.n_fingers(), 1);
+  EXPECT_EQ(h.fingers()[0].name, "f");
+  EXPECT_EQ(h.fingers()[0].tip_link, 2);
+  EXPECT_DOUBLE_EQ(h.fingers()[0].tip_radius, 0.01);
+  EXPECT_EQ(h.n_joints(), 2);
+  EXPECT_EQ(h.n_arm_joints(), 0);
+  EXPECT_EQ(h.joints()[1].link, 2);
+  EXPECT_TRUE(h.joints()[1].prismatic);
+  EXPECT_DOUBLE_EQ(h.total_mass(), 0.2);
+  const Eigen::Vector2d q(M_PI / 2, 0.03);  // a turned 90 degrees about z, f_tip slid 3 cm along its y
+  EXPECT_TRUE(h.fingertip_center(q, 0).isApprox(Eigen::Vector3d(-0.03, 0.12, 0), 1e-12));
+  // Links out of order, and a tip without its sphere.
+  HandDescription swapped = d;
+  std::swap(swapped.links[1], swapped.links[2]);
+  EXPECT_NE(message_of([&] { HandModel{swapped}; }).find("link 'f_tip' must come after its parent"),
+            std::string::npos);
+  HandDescription no_tip = d;
+  no_tip.links[2].collisions.clear();
+  EXPECT_NE(message_of([&] { HandModel{no_tip}; }).find("'f_tip' has no fingertip"), std::string::npos);
 }
 
 TEST(Collision, PrimitiveDistances) {

@@ -6,12 +6,13 @@
 #include "ndacatch/grasp/grasp_matrix.hpp"
 #include "ndacatch/kinematics/hand_collision.hpp"
 #include "ndacatch/grasp/manipulability.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
 namespace {
 const HandModel& nda() {
-  static const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
   return hand;
 }
 const CatchPlan& default_plan() {

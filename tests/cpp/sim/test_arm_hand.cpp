@@ -1,4 +1,4 @@
-// The NDA Hand on its catching stage (issue 7): the composed model, J_a and
+// The NDA Hand on its catching stage: the composed model, J_a and
 // J_AHO against finite differences of the combined kinematics, and the
 // simulated arm within its limits.
 #include <gtest/gtest.h>
@@ -9,13 +9,14 @@
 #include "ndacatch/grasp/contact.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
 #include "ndacatch/sim/world.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
 namespace {
 
 const HandModel& arm_hand() {
-  static const HandModel h = HandModel::from_arm_and_hand_files(NDA_ARM_URDF, NDA_HAND_URDF);
+  static const HandModel h = load_arm_hand_urdf_files(NDA_ARM_URDF, NDA_HAND_URDF);
   return h;
 }
 
@@ -81,7 +82,7 @@ Eigen::MatrixXd fd_rows(HandModel h, const Eigen::VectorXd& q, const Eigen::Vect
 
 TEST(ArmHand, ComposedModelKeepsTheHandAndAddsTheArm) {
   const HandModel& ah = arm_hand();
-  const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
   EXPECT_EQ(ah.n_arm_joints(), 3);
   EXPECT_EQ(ah.n_joints(), hand.n_joints());
   EXPECT_EQ(ah.links()[ah.palm_link()].name, "palm");
@@ -139,7 +140,7 @@ TEST(ArmHand, BadInputIsNamed) {
   EXPECT_NE(msg([&] { h.set_arm_q(Eigen::Vector2d(0, 0)); }).find("3 arm joint values"), std::string::npos);
   EXPECT_NE(msg([&] { h.set_arm_q(Eigen::Vector3d(NAN, 0, 0)); }).find("NaN"), std::string::npos);
   EXPECT_NE(msg([] { compose_urdf("<notrobot/>", "<robot name='x'></robot>"); }).find("arm URDF"), std::string::npos);
-  EXPECT_NE(msg([] { HandModel::from_arm_and_hand_files("/nonexistent.urdf", NDA_HAND_URDF); }).find("cannot read"),
+  EXPECT_NE(msg([] { load_arm_hand_urdf_files("/nonexistent.urdf", NDA_HAND_URDF); }).find("cannot read"),
             std::string::npos);
 }
 

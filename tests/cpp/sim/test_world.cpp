@@ -3,13 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ndacatch/parsers/urdf.hpp"
+#include "ndacatch/sim/table_bounce.hpp"
 #include "ndacatch/sim/world.hpp"
 
 using namespace ndacatch;
 
 namespace {
 const HandModel& nda() {
-  static const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
   return hand;
 }
 // A world whose ball flies far from the hand and the table.
@@ -160,7 +162,46 @@ TEST(World, BadInputIsAClearError) {
   EXPECT_THROW(World(nda(), o), std::invalid_argument);
 }
 
-#include "ndacatch/sim/table_bounce.hpp"
+namespace {
+std::string validation_error(const WorldOptions& o, const std::string& prefix = "") {
+  try {
+    validate(o, prefix);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(World, ValidateNamesTheScenarioKey) {
+  EXPECT_EQ(validation_error(WorldOptions{}), "no error");
+  WorldOptions o;
+  o.ball.radius = 0.25;
+  EXPECT_EQ(validation_error(o), "ball.radius must be in (0.005, 0.2] m");
+  EXPECT_EQ(validation_error(o, "scenario: "), "scenario: ball.radius must be in (0.005, 0.2] m");
+  o = WorldOptions{};
+  o.ball.mass = 20;
+  EXPECT_EQ(validation_error(o), "ball.mass must be in (0, 10] kg");
+  o = WorldOptions{};
+  o.table.restitution = 1.5;
+  EXPECT_EQ(validation_error(o, "world."), "world.table.restitution must be in [0, 1]");
+  o = WorldOptions{};
+  o.table.x_max = o.table.x_min;
+  EXPECT_NE(validation_error(o).find("table.x_max must be in (0.15, 100] m"), std::string::npos);
+  o = WorldOptions{};
+  o.release.spin = Eigen::Vector3d(0, 2e4, 0);
+  EXPECT_EQ(validation_error(o), "release.spin must be at most 10000 rad/s in magnitude");
+  o = WorldOptions{};
+  o.release.velocity.x() = NAN;
+  EXPECT_EQ(validation_error(o), "release.velocity contains NaN or infinite values");
+  o = WorldOptions{};
+  o.servo.bandwidth_hz = 60;  // 2 pi 60 Hz 1 ms > 0.3
+  EXPECT_NE(validation_error(o).find("servo.bandwidth_hz must be in (0, 47.7"), std::string::npos);
+  o = WorldOptions{};
+  o.servo.damping_ratio = 0;
+  EXPECT_EQ(validation_error(o), "servo.damping_ratio must be finite and > 0, got 0.000000");
+}
+
 
 // A solid sphere that lands sliding leaves rolling at 5/7 of its horizontal
 // speed when friction is high enough, and keeps it when friction is zero.
@@ -211,7 +252,7 @@ TEST(TableBounce, OffTheTableNothingHappens) {
 }
 
 TEST(World, AbsurdBallStatesAreRejectedNotTurnedIntoNaN) {
-  // A spin of 3e88 rad/s was accepted and the ball's state was NaN a few steps later.
+  // Spins and speeds far beyond the limits would turn the ball's state into NaN within a few steps.
   World w(nda(), WorldOptions{});
   EXPECT_THROW(w.set_ball(Eigen::Vector3d(0.5, 0, 0.1), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Constant(3e88)),
                std::invalid_argument);
@@ -224,6 +265,6 @@ TEST(World, AbsurdBallStatesAreRejectedNotTurnedIntoNaN) {
   o.release.spin = Eigen::Vector3d::Constant(3e88);
   EXPECT_THROW(World(nda(), o), std::invalid_argument);
   WorldOptions big;
-  big.ball.radius = 8e77;  // NaN within the first steps
+  big.ball.radius = 8e77;
   EXPECT_THROW(World(nda(), big), std::invalid_argument);
 }

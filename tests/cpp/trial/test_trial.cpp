@@ -6,12 +6,13 @@
 #include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/trial/scenario.hpp"
 #include "ndacatch/trial/trial.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 
 using namespace ndacatch;
 
 namespace {
 const HandModel& nda() {
-  static const HandModel hand = HandModel::from_urdf_file(NDA_HAND_URDF);
+  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
   return hand;
 }
 const Scenario& paper() {

@@ -1,4 +1,4 @@
-// A multi-fingered hand read from URDF (urdfdom): fingers as chains from the
+// A multi-fingered hand (parsers/urdf.hpp reads it from URDF): fingers as chains from the
 // palm to each fingertip, forward kinematics, point Jacobians, and the hand
 // Jacobian in the contact frames of given contacts.
 //
@@ -66,17 +66,24 @@ struct FingerContact {
   ContactModel model = ContactModel::HardFinger;
 };
 
+// A hand's links and joints as a file describes them. Links: the root first,
+// parents before children; a link's `joint` indexes `joints` (its movable
+// joint to the parent, -1: fixed). `finger` and `arm_joint` are the model's
+// to fill, as are the joints' `link` and `finger`.
+struct HandDescription {
+  std::string name;
+  std::vector<HandLink> links;
+  std::vector<HandJoint> joints;
+};
+
 class HandModel {
  public:
-  // Throws std::invalid_argument naming the problem: unparsable XML, a missing
-  // link, a loop, a joint that is neither revolute, prismatic nor fixed, a
-  // finger without a fingertip sphere, no fingers, missing limits.
-  static HandModel from_urdf_string(const std::string& xml);
-  static HandModel from_urdf_file(const std::string& path);
-  // A hand on an arm: the arm's URDF ends in a fixed joint whose child is the
-  // hand's root link, which only the hand's URDF defines (the hand is
-  // described once). See compose_urdf().
-  static HandModel from_arm_and_hand_files(const std::string& arm_path, const std::string& hand_path);
+  // The fingers are the leaves (in order of name), each ending in a link
+  // with a sphere collision (the fingertip); the palm is where they branch.
+  // Throws std::invalid_argument for links out of order, no fingers, a
+  // finger without a fingertip sphere or without a joint, fingers that share
+  // a link.
+  explicit HandModel(HandDescription description);
 
   const std::string& name() const { return name_; }
   int n_joints() const { return static_cast<int>(joints_.size()); }
@@ -135,6 +142,8 @@ class HandModel {
   void check_q(const Eigen::Ref<const Eigen::VectorXd>& q, const char* name = "q") const;
 
  private:
+  void add_finger(int tip, std::size_t palm_depth, const std::vector<HandJoint>& joints, std::vector<int>& remap);
+
   std::string name_;
   std::vector<HandLink> links_;  // parents before children
   std::vector<HandJoint> joints_;
@@ -145,9 +154,5 @@ class HandModel {
   int palm_ = 0;
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
 };
-
-// The URDF of a hand on an arm: the hand's links and joints appended to the
-// arm's robot. Throws std::invalid_argument when either is not a <robot>.
-std::string compose_urdf(const std::string& arm_xml, const std::string& hand_xml);
 
 }  // namespace ndacatch

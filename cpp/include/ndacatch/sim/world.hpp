@@ -77,6 +77,11 @@ struct WorldOptions {
   double bounce_lateral_velocity = 0.0;
 };
 
+// Throws std::invalid_argument naming the first quantity out of its limits by
+// its scenario key (ball.radius, table.restitution, release.spin,
+// servo.bandwidth_hz, ...), prefixed with key_prefix.
+void validate(const WorldOptions& options, const std::string& key_prefix = "");
+
 struct WorldContact {
   std::string body;   // "table", "backdrop" or a hand link name (the ball is the other body)
   int link = -1;      // hand link index, -1 for table / backdrop
@@ -123,7 +128,11 @@ class World {
 
  private:
   struct Bullet;  // the Bullet objects, kept out of this header
-  void build();
+  void build();  // a fresh Bullet world: the steps below
+  void build_hand();
+  void build_colliders();
+  void build_joint_limits();
+  void build_ball_and_backdrop();
   void resolve_table();
   HandModel hand_;  // a copy: the world owns everything it steps
   WorldOptions options_;

@@ -141,6 +141,10 @@ class Renderer {
   void render_base(const Scene& scene);
   void render_top(const Scene& scene);
   void sync_work_depth(const Layer& active);
+  const Layer& static_layer(const Scene& scene);
+  void draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise);
+  Rect exposure_rect(const Scene& scene, double exposure) const;
+  void draw_dynamic_blurred(const Scene& scene, const Layer& layer, std::uint8_t* out, const RenderOptions& opt);
 
   Camera camera_;
   std::vector<double> xs_, ys_;  // normalised image coordinates of pixel centres
