@@ -58,13 +58,12 @@ void validate(const Scene& s) {
   }
   for (std::size_t i = 0; i < s.boxes.size(); ++i) {
     const Box& p = s.boxes[i];
-    if (!p.pose.matrix().allFinite())
-      throw std::invalid_argument(Name{"boxes", i, "pose"}.str() + " contains NaN or infinite values");
+    if (!p.pose.matrix().allFinite()) check::fail(Name{"boxes", i, "pose"}.str(), "contains NaN or infinite values");
     const Eigen::Matrix3d R = p.pose.linear();
     if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6)
-      throw std::invalid_argument(Name{"boxes", i, "pose"}.str() + " rotation must be orthonormal");
+      check::fail(Name{"boxes", i, "pose"}.str(), "rotation must be orthonormal");
     check::finite3(p.size, Name{"boxes", i, "size"});
-    if (p.size.minCoeff() <= 0) throw std::invalid_argument(Name{"boxes", i, "size"}.str() + " must be > 0");
+    if (p.size.minCoeff() <= 0) check::fail(Name{"boxes", i, "size"}.str(), "must be > 0");
     color_range(p.color, Name{"boxes", i, "color"});
   }
 }
