@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ndacatch/parsers/scenario_toml.hpp"
+#include "ndacatch/parsers/urdf.hpp"
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/trial/trial.hpp"
 
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   try {
     const std::string data = NDACATCH_DATA_DIR;
     const Scenario scenario = load_scenario_file(data + "/scenarios/paper.toml");
-    const HandModel hand = HandModel::from_urdf_file(data + "/nda_hand.urdf");
+    const HandModel hand = load_hand_urdf_file(data + "/nda_hand.urdf");
     const CatchPlan plan = plan_catch_grasps(hand, planner_options(scenario));
     const TrialResult r = run_trial(scenario, hand, plan, seed);
     std::printf("scenario %s, seed %llu: %s\n", scenario.name.c_str(), static_cast<unsigned long long>(seed),
