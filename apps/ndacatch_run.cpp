@@ -89,17 +89,17 @@ int main(int argc, char** argv) {
   const Args a = parse(argc, argv);
   try {
     Scenario sc = load_scenario_file(a.scenario);
-    if (!a.mode.empty()) sc.mode = a.mode;
+    if (!a.mode.empty()) sc.mode = mode_from_string(a.mode);
     const std::string hand_path = sc.hand_urdf.empty() ? a.urdf : sc.hand_urdf;
     const std::string arm_path = sc.arm_urdf.empty() ? a.arm_urdf : sc.arm_urdf;
-    if (sc.mode == "arm" && arm_path.empty()) usage("mode \"arm\" needs --arm-urdf (or the scenario's arm_urdf)");
-    const HandModel hand = sc.mode == "arm" ? HandModel::from_arm_and_hand_files(arm_path, hand_path)
+    if (sc.mode == Mode::Arm && arm_path.empty()) usage("mode \"arm\" needs --arm-urdf (or the scenario's arm_urdf)");
+    const HandModel hand = sc.mode == Mode::Arm ? HandModel::from_arm_and_hand_files(arm_path, hand_path)
                                             : HandModel::from_urdf_file(hand_path);
     const auto p0 = std::chrono::steady_clock::now();
     const CatchPlan plan = plan_catch_grasps(hand, planner_options(sc));
     const double plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
 
-    std::map<std::string, int> outcomes;
+    std::map<std::string, int> outcomes;  // by name: printed in name order
     StageTimes all;
     double sim = 0, wall = 0;
     TrialOptions opt;
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
       const TrialResult r = run_trial(sc, hand, plan, a.seed + static_cast<unsigned long long>(i), opt);
       wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       sim += r.duration;
-      ++outcomes[r.outcome];
+      ++outcomes[to_string(r.outcome)];
       for (auto [dst, src] : {std::pair{&all.physics, &r.times.physics}, {&all.render, &r.times.render},
                               {&all.track, &r.times.track}, {&all.control, &r.times.control}})
         dst->insert(dst->end(), src->begin(), src->end());

@@ -12,6 +12,7 @@ void init_hand_model(py::module_& m);
 void init_catch_planner(py::module_& m);
 void init_world(py::module_& m);
 void init_vision(py::module_& m);
+void init_scenario(py::module_& m);
 void init_trial(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -26,5 +27,6 @@ PYBIND11_MODULE(_core, m) {
   init_catch_planner(m);
   init_world(m);
   init_vision(m);
+  init_scenario(m);
   init_trial(m);
 }

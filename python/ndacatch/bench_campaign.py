@@ -47,7 +47,7 @@ def child(argv: list[str]) -> dict:
 
         s = catching.load_scenario()
         r = catching.run_trial(s, 0, log=True)  # what `ndacatch catch` runs (with its 1 kHz logs)
-        return {"self_kb": vm_hwm_kb(), "outcome": r.outcome, "ticks": len(r.t)}
+        return {"self_kb": vm_hwm_kb(), "outcome": r.outcome.name, "ticks": len(r.t)}
     if what == "campaign":
         from ndacatch import campaign  # noqa: PLC0415
 

@@ -89,7 +89,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
         bare = catching.run_trial(scenario, seed + i, log=False)
         nd_wall += time.perf_counter() - t0
         nd_ticks += len(logged.t)  # the bare run's wall covers the whole trial
-        outcomes.append(bare.outcome)
+        outcomes.append(bare.outcome.name)
         if why is None:
             resync = bench_pybullet.after_bounce(logged.ball_true, params["ball"]["radius"])
             r = bench_pybullet.run_ticks(params, NDA_HAND_URDF, logged.q_target[:n], logged.q[0], bar, resync)

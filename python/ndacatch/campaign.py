@@ -47,7 +47,7 @@ def trial_record(index: int, seed: int) -> dict:
     scenario = _worker["scenario"]
     r = catching.run_trial(scenario, seed, log=False)
     _test_kill_hook(index)  # after the simulation, before the record leaves the worker
-    rec = {"trial": index, "seed": seed, "mode": scenario.mode}
+    rec = {"trial": index, "seed": seed, "mode": scenario.mode.name}
     rec.update(catching.trial_summary(r, scenario))
     rec["dropped_frames"] = int(r.dropped_frames)
     rec["perturbations"] = r.draw.to_dict()
@@ -236,13 +236,13 @@ def run_campaign(scenario=None, trials: int = 100, seed: int = 0, out_dir="out/c
     out.mkdir(parents=True, exist_ok=True)
     rec_path = out / RECORDS
     _repair(rec_path)
-    run_mode = mode or s.mode
+    run_mode = mode or s.mode.name
     # One directory may hold campaigns of both modes (for the comparison plot): a trial is
     # identified by its mode and index.
     done = {r["trial"] for r in read_records(out) if r.get("mode", "paper") == run_mode}
     todo = [i for i in range(trials) if i not in done]
     scheduler = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
-    bar = _progress(trials, trials - len(todo), f"{s.name} {mode or s.mode}") if progress else None
+    bar = _progress(trials, trials - len(todo), f"{s.name} {run_mode}") if progress else None
     writer = _Writer(rec_path)
     try:
         if not todo:

@@ -18,7 +18,7 @@ from ndacatch.data import DATA_DIR
 
 SCENARIO_DIR = DATA_DIR / "scenarios"
 DEFAULT_SCENARIO = SCENARIO_DIR / "paper.toml"
-OUTCOMES = ("caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach")
+OUTCOMES = tuple(o.name for o in _core.Outcome)  # the records' strings: caught, missed, ..., out_of_reach
 
 _plans: dict = {}
 _hands: dict = {}
@@ -34,7 +34,7 @@ def load_scenario(path=None):
 
 
 def _hand_key(scenario) -> tuple:
-    return (scenario.hand_urdf or "", (scenario.arm_urdf or "<default>") if scenario.mode == "arm" else None)
+    return (scenario.hand_urdf or "", (scenario.arm_urdf or "<default>") if scenario.mode == _core.Mode.arm else None)
 
 
 def scenario_hand(scenario):
@@ -71,8 +71,8 @@ def scenario_plan(scenario):
 def run_trial(scenario=None, seed: int = 0, *, log: bool = True, time_stages: bool = False):
     """Run one throw of `scenario` (default: the built-in paper scenario) with `seed`.
 
-    Returns a TrialResult: outcome ('caught', 'missed', 'bounced_off', 'dropped', 'late',
-    'lost_track', 'out_of_reach'), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
+    Returns a TrialResult: outcome (an ndacatch.Outcome: caught, missed, bounced_off, dropped,
+    late, lost_track, out_of_reach), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
     sigma_achieved, catch_point, and 1 kHz logs (t, ball_true, ball_measured, q, q_target,
     phase). The same scenario and seed give the same result.
     """
@@ -97,7 +97,7 @@ def trial_summary(result, scenario=None) -> dict:
     if scenario is not None and not isinstance(scenario, _core.Scenario):
         raise TypeError(f"scenario must be an ndacatch.Scenario or None, got {type(scenario).__name__}")
     d = {
-        "outcome": result.outcome,
+        "outcome": result.outcome.name,
         "detail": result.detail,
         "seed": int(result.seed),
         "sigma_planned": _num(result.sigma_planned),

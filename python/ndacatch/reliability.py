@@ -74,7 +74,7 @@ def trial_runner(scenario=None):
 
     s = scenario if hasattr(scenario, "mode") else catching.load_scenario(scenario)
     catching.scenario_plan(s)  # plan before the first sample
-    return lambda i: catching.run_trial(s, i, log=False).outcome
+    return lambda i: catching.run_trial(s, i, log=False).outcome.name
 
 
 def format_report(r: dict, seconds: float) -> str:

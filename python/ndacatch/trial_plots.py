@@ -37,7 +37,7 @@ def plot_ball(result, scenario, path) -> None:
         a.grid(alpha=0.3)
         a.legend(fontsize=7, loc="lower left")
         _event_lines(a, result)
-    fig.suptitle(f"Ball position (seed 000, Fig. 11): {result.outcome}", fontsize=10)
+    fig.suptitle(f"Ball position (seed 000, Fig. 11): {result.outcome.name}", fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

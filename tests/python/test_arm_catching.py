@@ -34,8 +34,8 @@ def test_arm_catches_where_the_fixed_hand_misses_within_its_limits():
     for seed in seeds:
         r = nc.run_trial(arm, seed)
         assert abs(r.lateral_deviation) > 0.07
-        assert r.outcome == "caught", (seed, r.outcome, r.detail)
-        assert nc.run_trial(fixed, seed, log=False).outcome != "caught"
+        assert r.outcome == nc.Outcome.caught, (seed, r.outcome, r.detail)
+        assert nc.run_trial(fixed, seed, log=False).outcome != nc.Outcome.caught
         # The stage went to the ball's side, and stayed within position and speed limits.
         assert np.sign(r.arm_q[-1, 0]) == np.sign(r.lateral_deviation)
         assert np.all(r.arm_q >= lim[:, 0]) and np.all(r.arm_q <= lim[:, 1])
@@ -52,7 +52,7 @@ def test_ball_beyond_the_arms_reach_is_out_of_reach_before_the_catch(tmp_path):
     sc = _scenario("arm", f'arm_urdf = "{short}"\n')
     seed = _far_seeds(sc, 0.12, 1)[0]
     r = nc.run_trial(sc, seed)
-    assert r.outcome == "out_of_reach", (r.outcome, r.detail)
+    assert r.outcome == nc.Outcome.out_of_reach, (r.outcome, r.detail)
     assert "mm from the nearest grasp" in r.detail and r.reach_error > sc.control["reach_tolerance"]
     assert np.isnan(r.t_contact) and not np.isnan(r.t_line2)  # decided at line 2, no contact
     assert r.duration == pytest.approx(r.t_line2, abs=2e-3)

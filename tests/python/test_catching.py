@@ -20,7 +20,7 @@ def trial(paper):
 
 
 def test_default_scenario_is_caught_with_the_planned_grasp(trial):
-    assert trial.outcome == "caught"
+    assert trial.outcome == nc.Outcome.caught
     assert trial.sigma_achieved == pytest.approx(trial.sigma_planned, rel=0.2)
     assert 0 in trial.fingers_holding and len(trial.fingers_holding) >= 2  # the thumb among them
     assert abs(trial.catch_point[0] - 0.07) < 0.01 and abs(trial.catch_point[2]) < 0.02
@@ -58,7 +58,7 @@ def test_logs_and_events_are_consistent(paper, trial):
 
 def test_summary_carries_the_trial(paper, trial):
     d = json.loads(json.dumps(nc.trial_summary(trial, paper)))  # JSON-ready
-    assert d["outcome"] == trial.outcome and d["candidate"] == trial.candidate
+    assert d["outcome"] == trial.outcome.name and d["candidate"] == trial.candidate
     for k in ("sigma_planned", "sigma_achieved", "z1", "z2", "t_line1", "t_line2", "t_contact"):
         assert d[k] == pytest.approx(getattr(trial, k)), k
     assert d["catch_point"] == pytest.approx(list(trial.catch_point))
@@ -107,18 +107,18 @@ def _variant(tmp_path, *subs):
 def test_constructed_drop_and_bounce(tmp_path):
     # A ball ten times heavier slips out between the fingers and falls.
     heavy = _variant(tmp_path, ("mass = 0.05", "mass = 0.5"))
-    assert nc.run_trial(heavy, 0).outcome == "dropped"
+    assert nc.run_trial(heavy, 0).outcome == nc.Outcome.dropped
     # Without the squeeze the planned contacts alone do not hold the ball.
     loose = _variant(tmp_path, ("hold_time = 0.5", "hold_time = 0.5\nsqueeze_deg = 0"))
-    assert nc.run_trial(loose, 0).outcome == "dropped"
+    assert nc.run_trial(loose, 0).outcome == nc.Outcome.dropped
     # A bounce that sends the ball ~21 mm sideways (seed 6 of predictive.toml's spread) hits
     # the seed-strategy hand off-centre: it flies away.
     side = nc.load_scenario(nc.catching.SCENARIO_DIR / "predictive.toml").with_mode("paper")
     r = nc.run_trial(side, 6)
-    assert r.outcome == "bounced_off" and np.isfinite(r.t_contact) and abs(r.lateral_deviation) > 0.015
+    assert r.outcome == nc.Outcome.bounced_off and np.isfinite(r.t_contact) and abs(r.lateral_deviation) > 0.015
     # Commands 0.1 s late: the ball arrives while the hand is still at standby.
     slow = _variant(tmp_path, ("latency_ticks = 1", "latency_ticks = 100"))
-    assert nc.run_trial(slow, 0).outcome == "late"
+    assert nc.run_trial(slow, 0).outcome == nc.Outcome.late
 
 
 def test_predictive_mode_catches_what_leaves_the_plane():
@@ -127,8 +127,8 @@ def test_predictive_mode_catches_what_leaves_the_plane():
     # catch it with the candidate row nearest the true crossing.
     s = nc.load_scenario(nc.catching.SCENARIO_DIR / "predictive.toml")
     paper = nc.run_trial(s.with_mode("paper"), 9)
-    assert abs(paper.lateral_deviation) > 0.02 and paper.outcome != "caught"
+    assert abs(paper.lateral_deviation) > 0.02 and paper.outcome != nc.Outcome.caught
     pred = nc.run_trial(s, 9)
-    assert pred.outcome == "caught", pred.detail
+    assert pred.outcome == nc.Outcome.caught, pred.detail
     y_chosen = nc.catching.scenario_plan(s).candidates[pred.candidate].y_c
     assert abs(y_chosen - pred.lateral_deviation) <= 0.0051  # rows every 10 mm

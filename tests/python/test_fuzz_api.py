@@ -389,7 +389,7 @@ def test_run_trial_scene_at_and_summary_with_bad_arguments(data):
     if kw["scenario"] is None and isinstance(kw["seed"], int) and 0 <= kw["seed"] < 2**64:
         kw["seed"] = -1  # None is the documented default scenario: that case is a real trial, run elsewhere
     def trial_ok(r):
-        assert r.outcome in nc.OUTCOMES, r.outcome
+        assert isinstance(r.outcome, nc.Outcome), r.outcome
 
     call("run_trial", nc.run_trial, kw, trial_ok,
          names=names + ("mode", "incompatible", "integer"))

@@ -66,14 +66,14 @@ def toml_value(data: bytes):
 
 
 def scenario_ok(s):
-    assert isinstance(s, nc.Scenario) and s.mode in ("paper", "predictive", "arm")
+    assert isinstance(s, nc.Scenario) and isinstance(s.mode, nc.Mode)
     finite([s.duration, s.lines, s.ball_radius, s.table_top_z, s.release, s.camera, s.control, s.perturbations])
     assert len(s.planner.z_c) >= 1
     # A valid scenario runs, when its plan is the cached one (a new plan costs 0.4 s and more).
     if catching._planner_key(s) == PAPER_KEY and s.duration <= 2.0 and (s.hand_urdf or "") == "":
         COUNTS["scenario trial run"] += 1
         r = nc.run_trial(s, 0, log=False)
-        assert r.outcome in nc.OUTCOMES
+        assert isinstance(r.outcome, nc.Outcome)
 
 
 def load_text(data: bytes):

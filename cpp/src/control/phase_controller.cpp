@@ -23,16 +23,16 @@ const char* phase_name(Phase p) {
 }
 
 PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
-                                 bool predictive, bool arm)
-    : plan_(plan), hand_(hand), s_(settings), predictive_(predictive || arm), arm_(arm) {
+                                 Mode mode)
+    : plan_(plan), hand_(hand), s_(settings), mode_(mode) {
   bool any = false;  // paper mode picks only on the y_c row
-  for (const auto& c : plan.candidates) any |= c.feasible && (predictive_ || c.y_c == plan.options.y_c);
+  for (const auto& c : plan.candidates) any |= c.feasible && (predictive() || c.y_c == plan.options.y_c);
   if (!any)
-    throw std::invalid_argument(predictive_ ? "the plan has no feasible catching candidate"
+    throw std::invalid_argument(predictive() ? "the plan has no feasible catching candidate"
                                             : "the plan has no feasible catching candidate on the y_c row");
   if (plan.q_standby.size() != hand.n_joints()) throw std::invalid_argument("the plan does not fit the hand");
   arm_home_ = hand.arm_q();
-  if (arm_) {
+  if (with_arm()) {
     // The stages: prismatic arm joints whose axis is world y or z at home.
     HandModel home = hand;
     home.set_arm_q(Eigen::VectorXd::Zero(hand.n_arm_joints()).cwiseMax(hand.arm_joint_limits().col(0))
@@ -89,7 +89,7 @@ int PhaseController::nearest_candidate(double y, double z) const {
   double d_best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(plan_.candidates.size()); ++i) {
     const CatchCandidate& c = plan_.candidates[i];
-    if (!c.feasible || (!predictive_ && c.y_c != plan_.options.y_c)) continue;
+    if (!c.feasible || (!predictive() && c.y_c != plan_.options.y_c)) continue;
     const double d = std::hypot(c.y_c - y, c.z_c - z);  // beyond the range: the nearest edge candidate
     if (d < d_best) {
       d_best = d;
@@ -137,7 +137,7 @@ void PhaseController::aim(const BallObservation& m) {
   if (!m.prediction_valid || !std::isfinite(m.t_cross) || !m.yz_cross.allFinite()) return;
   events_.y_pred = m.yz_cross.x();
   events_.z_pred = m.yz_cross.y();
-  const Eigen::Vector2d yz = arm_ ? place_arm(m.yz_cross) : Eigen::Vector2d(m.yz_cross);
+  const Eigen::Vector2d yz = with_arm() ? place_arm(m.yz_cross) : Eigen::Vector2d(m.yz_cross);
   const int c = nearest_candidate(yz.x(), yz.y());
   const CatchCandidate& cc = plan_.candidates[c];
   events_.reach_error = std::hypot(cc.y_c - yz.x(), cc.z_c - yz.y());
@@ -158,36 +158,36 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
     case Phase::Standby:
       // The arm needs the whole flight after the bounce: it follows the
       // prediction from the first one, before the fingers pre-shape.
-      if (arm_ && m.prediction_valid && m.yz_cross.allFinite()) place_arm(m.yz_cross);
+      if (with_arm() && m.prediction_valid && m.yz_cross.allFinite()) place_arm(m.yz_cross);
       // Predictive: also without a measurement when the prediction says the
       // ball crossed line 1 (far off the plane it may be outside a camera).
-      if ((m.found && approaching && x <= s_.x1) || (predictive_ && predicted_past(m, s_.x1))) {
+      if ((m.found && approaching && x <= s_.x1) || (predictive() && predicted_past(m, s_.x1))) {
         events_.t_line1 = m.t;
         events_.z1 = m.found ? z : m.yz_cross.y();
         retarget(nearest_candidate(plan_.options.y_c, events_.z1));
         events_.candidate_line1 = events_.candidate;
         phase_ = Phase::Preshape;
-        if (predictive_) aim(m);
+        if (predictive()) aim(m);
       }
       break;
     case Phase::Preshape:
-      if (predictive_) aim(m);
-      if ((m.found && x <= s_.x2) || (predictive_ && predicted_past(m, s_.x2))) {
+      if (predictive()) aim(m);
+      if ((m.found && x <= s_.x2) || (predictive() && predicted_past(m, s_.x2))) {
         events_.t_line2 = m.t;
         events_.z2 = m.found ? z : NAN;
-        if (!predictive_) retarget(nearest_candidate(plan_.options.y_c, z));
+        if (!predictive()) retarget(nearest_candidate(plan_.options.y_c, z));
         events_.vx_line2 = vx;
         events_.t_arrival = approaching ? m.t + (x - plan_.x3) / -vx : m.t;
         phase_ = Phase::Catching;
-        if (predictive_) aim(m);
-        if (arm_ && std::isfinite(events_.reach_error) && events_.reach_error > s_.reach_tolerance) {
+        if (predictive()) aim(m);
+        if (with_arm() && std::isfinite(events_.reach_error) && events_.reach_error > s_.reach_tolerance) {
           events_.out_of_reach = true;  // decided before the catch: the hand stays open
           phase_ = Phase::Holding;
         }
       }
       break;
     case Phase::Catching:
-      if (predictive_ && std::isnan(events_.t_close)) aim(m);
+      if (predictive() && std::isnan(events_.t_close)) aim(m);
       if (std::isnan(events_.t_close) && m.t >= events_.t_arrival - s_.close_lead) {
         events_.t_close = m.t;
         targets_ = plan_.candidates[events_.candidate].q_goal;

@@ -7,10 +7,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "ndacatch/util/check.hpp"
+
 namespace ndacatch {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDragStep = 10e-3;    // s: RK4 step of drag flights (error << 1 um at these speeds)
 constexpr double kFallbackRms = 1.5;   // normalised residual RMS that makes the fallback look for a bounce
@@ -72,36 +76,161 @@ double table_time(double dz, double vz, double g, double band) {
   return tau >= 0 ? tau : kInf;
 }
 
+void fly_back(Vec3& p, Vec3& v, double tau_end, double g, double k) {
+  if (k > 0) {
+    for (double done = 0; done > tau_end;) {
+      const double h = std::max(-kDragStep, tau_end - done);
+      rk4(p, v, h, g, k);
+      done += h;
+    }
+  } else {
+    p += v * tau_end;
+    p.z() -= 0.5 * g * tau_end * tau_end;
+    v.z() -= g * tau_end;
+  }
+}
+
+// One piece of a forward flight, and what ends it.
+enum class Event { End, Plane, Table };
+struct Coast {
+  double g, k;         // gravity, drag
+  double zc, band;     // the centre's height at contact; a centre this far below it still touches
+  bool plane;          // stop at x = x_plane
+  double x_plane;
+  bool armed;          // the table can be hit
+};
+
+// Closed form (no drag, or rolling: a rolling ball keeps its velocity), for
+// up to `left` s; dt: how long the piece lasted.
+Event coast_exact(Vec3& p, Vec3& v, double left, bool rolling, const Coast& c, double& dt) {
+  Event ev = Event::End;
+  dt = left;
+  if (c.plane && v.x() != 0) {
+    const double tp = (c.x_plane - p.x()) / v.x();
+    if (tp >= 0 && tp <= dt) dt = tp, ev = Event::Plane;
+  }
+  if (c.armed && !rolling) {
+    const double tt = table_time(p.z() - c.zc, v.z(), c.g, c.band);
+    if (tt < dt) dt = tt, ev = Event::Table;
+  }
+  p += v * dt;
+  if (!rolling) {
+    p.z() -= 0.5 * c.g * dt * dt;
+    v.z() -= c.g * dt;
+  }
+  return ev;
+}
+
+// RK4 steps with drag; an event inside a step is found on the step's Hermite cubic.
+Event coast_rk4(Vec3& p, Vec3& v, double left, const Coast& c, double& dt) {
+  double done = 0.0;
+  Event ev = Event::End;
+  for (;;) {
+    const double h = std::min(kDragStep, left - done);
+    if (h <= 0) break;
+    Vec3 p1 = p, v1 = v;
+    rk4(p1, v1, h, c.g, c.k);
+    double hp = kInf, ht = kInf;
+    if (c.plane) {
+      const double f0 = p.x() - c.x_plane, f1 = p1.x() - c.x_plane;
+      if (f0 == 0) hp = 0;
+      else if (f1 == 0 || (f0 > 0) != (f1 > 0)) hp = hermite_root(f0, v.x(), f1, v1.x(), h);
+    }
+    if (c.armed) {
+      const double f0 = p.z() - c.zc, f1 = p1.z() - c.zc;
+      if (f0 < 0 && v.z() < 0 && f0 >= -c.band) ht = 0;
+      else if (f0 >= 0 && f1 < 0) ht = hermite_root(f0, v.z(), f1, v1.z(), h);
+    }
+    if (hp == kInf && ht == kInf) {
+      p = p1, v = v1, done += h;
+      continue;
+    }
+    const double s = std::min(hp, ht);
+    ev = hp <= ht ? Event::Plane : Event::Table;
+    rk4(p, v, s, c.g, c.k);
+    done += s;
+    break;
+  }
+  dt = done;
+  return ev;
+}
+
+// The data alone: per axis [p; v] = M^-1 [Sy; Sty], covariance var M^-1 Q M^-1.
+template <class FitSums>  // BallEstimator::Sums
+void data_fit(const FitSums& S, const Vec3& var, Vec6& theta, Mat6& C) {
+  Eigen::Matrix2d Mi, Q;
+  const double det = S.S0 * S.S2 - S.S1 * S.S1;
+  Mi << S.S2, -S.S1, -S.S1, S.S0;
+  Mi /= det;
+  Q << S.Q0, S.Q1, S.Q1, S.Q2;
+  const Eigen::Matrix2d MQM = Mi * Q * Mi;
+  for (int a = 0; a < 3; ++a) {
+    theta[a] = (S.S2 * S.Sy[a] - S.S1 * S.Sty[a]) / det;
+    theta[3 + a] = (S.S0 * S.Sty[a] - S.S1 * S.Sy[a]) / det;
+    C(a, a) = var[a] * MQM(0, 0);
+    C(a, 3 + a) = C(3 + a, a) = var[a] * MQM(0, 1);
+    C(3 + a, 3 + a) = var[a] * MQM(1, 1);
+  }
+}
+
+// The prior (mean mu, information Pinv) plus the data, in information form.
+template <class FitSums>  // BallEstimator::Sums
+void with_prior(const FitSums& S, const Vec3& var, const Vec6& mu, const Mat6& Pinv, bool forgetting, Vec6& theta,
+                Mat6& C) {
+  Mat6 L = Pinv, Qe = Pinv;
+  Vec6 eta = Pinv * mu;
+  for (int a = 0; a < 3; ++a) {
+    const int i = a, j = 3 + a;
+    L(i, i) += S.S0 / var[a], L(i, j) += S.S1 / var[a], L(j, i) += S.S1 / var[a], L(j, j) += S.S2 / var[a];
+    Qe(i, i) += S.Q0 / var[a], Qe(i, j) += S.Q1 / var[a], Qe(j, i) += S.Q1 / var[a], Qe(j, j) += S.Q2 / var[a];
+    eta[i] += S.Sy[a] / var[a], eta[j] += S.Sty[a] / var[a];
+  }
+  const Eigen::LDLT<Mat6> ldlt(L);
+  theta = ldlt.solve(eta);
+  const Mat6 Li = ldlt.solve(Mat6::Identity());
+  C = forgetting ? Mat6(Li * Qe * Li) : Li;
+}
+
+// Weighted residual RMS over sigma, from the sums.
+template <class FitSums>  // BallEstimator::Sums
+double fit_rms(const FitSums& S, const Vec3& var, const Vec6& theta) {
+  double chi = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double pa = theta[a], va = theta[3 + a];
+    const double res = S.Syy[a] - 2 * (pa * S.Sy[a] + va * S.Sty[a]) + pa * pa * S.S0 + 2 * pa * va * S.S1 + va * va * S.S2;
+    chi += std::max(res, 0.0) / var[a];
+  }
+  return std::sqrt(chi / (3.0 * S.S0));
+}
+
 }  // namespace
 
 BallEstimator::BallEstimator(const BallEstimatorOptions& o) : o_(o) {
-  require(std::isfinite(o.gravity) && o.gravity > 0, "gravity", "must be finite and > 0");
-  require(std::isfinite(o.radius) && o.radius > 0, "radius", "must be finite and > 0");
+  check::positive(o.gravity, "options.gravity");
+  check::positive(o.radius, "options.radius");
   const TableSurface& t = o.table;
   require(std::isfinite(t.top_z), "table.top_z", "must be finite");
   require(!std::isnan(t.x_min) && !std::isnan(t.x_max) && t.x_min <= t.x_max, "table.x_min/x_max",
           "must satisfy x_min <= x_max");
   require(!std::isnan(t.y_half) && t.y_half >= 0, "table.y_half", "must be >= 0");
   require(t.restitution >= 0 && t.restitution <= 1, "table.restitution", "must be in [0, 1]");
-  require(std::isfinite(t.friction) && t.friction >= 0, "table.friction", "must be finite and >= 0");
-  require(std::isfinite(t.rest_speed) && t.rest_speed >= 0, "table.rest_speed", "must be finite and >= 0");
+  check::nonnegative(t.friction, "options.table.friction");
+  check::nonnegative(t.rest_speed, "options.table.rest_speed");
   require(std::isfinite(t.rolling_friction) && std::isfinite(t.spinning_friction), "table.rolling_friction",
           "and spinning_friction must be finite");
-  require(std::isfinite(o.impact_step) && o.impact_step >= 0, "impact_step", "must be finite and >= 0");
-  require(std::isfinite(o.drag) && o.drag >= 0, "drag", "must be finite and >= 0");
-  require(o.measurement_std.allFinite() && (o.measurement_std.array() > 0).all(), "measurement_std",
-          "must be finite and > 0");
+  check::nonnegative(o.impact_step, "options.impact_step");
+  check::nonnegative(o.drag, "options.drag");
+  for (int a = 0; a < 3; ++a) check::positive(o.measurement_std[a], "options.measurement_std");
   require(o.min_points >= 2, "min_points", "must be >= 2");
   require(o.window >= o.min_points, "window", "must be >= min_points");
-  require(std::isfinite(o.min_span) && o.min_span >= 0, "min_span", "must be finite and >= 0");
-  require(std::isfinite(o.forgetting_time) && o.forgetting_time >= 0, "forgetting_time", "must be finite and >= 0");
-  require(std::isfinite(o.bounce_guard) && o.bounce_guard >= 0, "bounce_guard", "must be finite and >= 0");
-  require(std::isfinite(o.bounce_z_tolerance) && o.bounce_z_tolerance >= 0, "bounce_z_tolerance",
-          "must be finite and >= 0");
-  require(std::isfinite(o.restitution_std) && o.restitution_std >= 0, "restitution_std", "must be finite and >= 0");
+  check::nonnegative(o.min_span, "options.min_span");
+  check::nonnegative(o.forgetting_time, "options.forgetting_time");
+  check::nonnegative(o.bounce_guard, "options.bounce_guard");
+  check::nonnegative(o.bounce_z_tolerance, "options.bounce_z_tolerance");
+  check::nonnegative(o.restitution_std, "options.restitution_std");
   require(o.prior_gate > 0, "prior_gate", "must be > 0");
   require(o.max_gap > 0, "max_gap", "must be > 0");
-  require(std::isfinite(o.max_horizon) && o.max_horizon > 0, "max_horizon", "must be finite and > 0");
+  check::positive(o.max_horizon, "options.max_horizon");
   buf_.resize(o.window);
   offset_.assign(o.window, Vec3::Zero());
   nodes_.reserve(64);
@@ -122,136 +251,85 @@ void BallEstimator::reset() {
 
 // --- the flight model ---------------------------------------------------------
 
-BallEstimator::Flight BallEstimator::fly(const Vec6& x, const Arc& arc, double t0, Stop stop, double tau_end,
-                                         double x_plane, bool table, bool drag, double restitution) const {
+BallEstimator::Flight BallEstimator::fly(const Vec6& x, const Arc& arc, const FlightQuery& q) const {
   Flight f;
-  Vec3 p = x.head<3>(), v = x.tail<3>(), w = arc.spin;
-  bool spin_known = arc.spin_known;
-  const double g = o_.gravity, R = o_.radius, zc = o_.table.top_z + R;
-  const double k = drag ? o_.drag : 0.0;
-  const bool plane = stop == Stop::Plane;
+  Motion s{x.head<3>(), x.tail<3>(), arc.spin, arc.spin_known, false};
+  const double R = o_.radius;
+  const bool plane = q.stop == FlightQuery::Stop::Plane;
+  Coast c{o_.gravity, q.drag ? o_.drag : 0.0, o_.table.top_z + R, 2 * R, plane, q.x_plane, q.table};
 
-  if (tau_end < 0) {  // back in time, along the arc
+  if (q.duration < 0) {  // back in time, along the arc
     if (plane) return f;
-    if (k > 0) {
-      for (double done = 0; done > tau_end;) {
-        const double h = std::max(-kDragStep, tau_end - done);
-        rk4(p, v, h, g, k);
-        done += h;
-      }
-    } else {
-      p += v * tau_end;
-      p.z() -= 0.5 * g * tau_end * tau_end;
-      v.z() -= g * tau_end;
-    }
+    fly_back(s.p, s.v, q.duration, c.g, c.k);
     f.valid = true;
-    f.tau = tau_end;
-    f.x << p, v;
-    f.spin = w;
+    f.tau = q.duration;
+    f.x << s.p, s.v;
+    f.spin = s.w;
     return f;
   }
   // Moving away from the plane, or past it (drag only slows v_x, never turns it).
-  if (plane && (x_plane - p.x()) * v.x() < 0) return f;
+  if (plane && (q.x_plane - s.p.x()) * s.v.x() < 0) return f;
 
   TableSurface surface = o_.table;
-  surface.restitution = restitution;
-  bool armed = table, rolling = false, arrived = false;
+  if (!std::isnan(q.restitution)) surface.restitution = q.restitution;
+  bool arrived = false;
   double tau = 0.0;
   for (int piece = 0; piece < kMaxPieces && !arrived; ++piece) {
-    const double left = tau_end - tau;
-    enum { kEnd, kPlane, kTable } ev = kEnd;
-    double dt = left;
-    if (k == 0 || rolling) {  // closed form (a rolling ball keeps its velocity)
-      if (plane && v.x() != 0) {
-        const double tp = (x_plane - p.x()) / v.x();
-        if (tp >= 0 && tp <= dt) dt = tp, ev = kPlane;
-      }
-      if (armed && !rolling) {
-        const double tt = table_time(p.z() - zc, v.z(), g, 2 * R);
-        if (tt < dt) dt = tt, ev = kTable;
-      }
-      p += v * dt;
-      if (!rolling) {
-        p.z() -= 0.5 * g * dt * dt;
-        v.z() -= g * dt;
-      }
-    } else {  // RK4 steps; an event inside a step is found on the step's Hermite cubic
-      double done = 0.0;
-      for (;;) {
-        const double h = std::min(kDragStep, left - done);
-        if (h <= 0) break;
-        Vec3 p1 = p, v1 = v;
-        rk4(p1, v1, h, g, k);
-        double hp = kInf, ht = kInf;
-        if (plane) {
-          const double f0 = p.x() - x_plane, f1 = p1.x() - x_plane;
-          if (f0 == 0) hp = 0;
-          else if (f1 == 0 || (f0 > 0) != (f1 > 0)) hp = hermite_root(f0, v.x(), f1, v1.x(), h);
-        }
-        if (armed) {
-          const double f0 = p.z() - zc, f1 = p1.z() - zc;
-          if (f0 < 0 && v.z() < 0 && f0 >= -2 * R) ht = 0;
-          else if (f0 >= 0 && f1 < 0) ht = hermite_root(f0, v.z(), f1, v1.z(), h);
-        }
-        if (hp == kInf && ht == kInf) {
-          p = p1, v = v1, done += h;
-          continue;
-        }
-        const double s = std::min(hp, ht);
-        ev = hp <= ht ? kPlane : kTable;
-        rk4(p, v, s, g, k);
-        done += s;
-        break;
-      }
-      dt = done;
-    }
+    const double left = q.duration - tau;
+    double dt = 0.0;
+    const Event ev = c.k == 0 || s.rolling ? coast_exact(s.p, s.v, left, s.rolling, c, dt) : coast_rk4(s.p, s.v, left, c, dt);
     tau += dt;
-    if (ev == kEnd) {
+    if (ev == Event::End) {
       if (plane) return f;  // not within the horizon
       arrived = true;
-    } else if (ev == kPlane) {
+    } else if (ev == Event::Plane) {
       arrived = true;
     } else {  // at the table's height: over it?
-      if (std::abs(p.y()) > surface.y_half || p.x() < surface.x_min || p.x() > surface.x_max) {
-        armed = false;  // past the edge: it falls by
+      if (std::abs(s.p.y()) > surface.y_half || s.p.x() < surface.x_min || s.p.x() > surface.x_max) {
+        c.armed = false;  // past the edge: it falls by
         continue;
       }
-      p.z() = zc;
-      if (o_.impact_step > 0) {  // the simulator's step ends below the table
-        const double T = t0 + tau;
-        const double extra = std::ceil(T / o_.impact_step - 1e-9) * o_.impact_step - T;
-        const double e = std::min(std::max(extra, 0.0), tau_end - tau);
-        p += v * e;
-        p.z() -= 0.5 * g * e * e;
-        v.z() -= g * e;
-        tau += e;
-        if (e < extra) break;  // the stop comes before the impact is resolved
-      }
-      // Semi-implicit Euler steps lie on an arc whose velocity at the steps
-      // is the integrator's minus g dt / 2: the impact sees the integrator's.
-      const double euler = o_.impact_step > 0 && o_.euler_steps ? 0.5 * g * o_.impact_step : 0.0;
-      BallState b{p, v, w};
-      b.velocity.z() += euler;
-      if (!spin_known)
-        b.spin = o_.incoming_spin == IncomingSpin::Rolling ? Vec3(Vec3(-v.y(), v.x(), 0.0) / R) : Vec3(Vec3::Zero());
-      resolve_table_contact(b, surface, 1.0, R, 1e-3, g);  // mass cancels out
-      b.velocity.z() -= euler;
-      p = b.position, v = b.velocity, w = b.spin;
-      spin_known = true;
+      if (!impact(s, surface, arc.t + tau, q.duration - tau, tau)) break;
       if (f.bounces++ == 0) f.tau_bounce = tau;
-      if (v.z() <= 0) {  // came to rest: it rolls on
-        rolling = true;
-        v.z() = 0.0;
-        p.z() = zc;
-      }
     }
   }
   if (plane && !arrived) return f;
   f.valid = true;
   f.tau = tau;
-  f.x << p, v;
-  f.spin = w;
+  f.x << s.p, s.v;
+  f.spin = s.w;
   return f;
+}
+
+bool BallEstimator::impact(Motion& s, const TableSurface& surface, double t, double tau_left, double& tau) const {
+  const double g = o_.gravity, R = o_.radius, zc = o_.table.top_z + R;
+  s.p.z() = zc;
+  if (o_.impact_step > 0) {  // the simulator's step ends below the table
+    const double extra = std::ceil(t / o_.impact_step - 1e-9) * o_.impact_step - t;
+    const double e = std::min(std::max(extra, 0.0), tau_left);
+    s.p += s.v * e;
+    s.p.z() -= 0.5 * g * e * e;
+    s.v.z() -= g * e;
+    tau += e;
+    if (e < extra) return false;  // the stop comes before the impact is resolved
+  }
+  // Semi-implicit Euler steps lie on an arc whose velocity at the steps
+  // is the integrator's minus g dt / 2: the impact sees the integrator's.
+  const double euler = o_.impact_step > 0 && o_.euler_steps ? 0.5 * g * o_.impact_step : 0.0;
+  BallState b{s.p, s.v, s.w};
+  b.velocity.z() += euler;
+  if (!s.spin_known)
+    b.spin = o_.incoming_spin == IncomingSpin::Rolling ? Vec3(Vec3(-s.v.y(), s.v.x(), 0.0) / R) : Vec3(Vec3::Zero());
+  resolve_table_contact(b, surface, 1.0, R, 1e-3, g);  // mass cancels out
+  b.velocity.z() -= euler;
+  s.p = b.position, s.v = b.velocity, s.w = b.spin;
+  s.spin_known = true;
+  if (s.v.z() <= 0) {  // came to rest: it rolls on
+    s.rolling = true;
+    s.v.z() = 0.0;
+    s.p.z() = zc;
+  }
+  return true;
 }
 
 template <int R, class F>
@@ -281,8 +359,13 @@ Eigen::Matrix<double, R, 7> BallEstimator::jacobian(const Vec6& x, F&& f) const 
 }
 
 BallEstimator::Mat6 BallEstimator::flight_covariance(const Arc& arc, double tau, bool table) const {
+  FlightQuery q;
+  q.duration = tau;
+  q.table = table;
+  q.drag = false;
   const auto J = jacobian<6>(arc.x, [&](const Vec6& x, double e, Vec6& out) {
-    const Flight fl = fly(x, arc, arc.t, Stop::Time, tau, NAN, table, false, e);
+    q.restitution = e;
+    const Flight fl = fly(x, arc, q);
     out = fl.x;
     return fl.valid;
   });
@@ -343,6 +426,45 @@ void BallEstimator::drag_offsets(const Vec6& x, double t_ref, std::size_t i0, st
   }
 }
 
+BallEstimator::Sums BallEstimator::sums(std::size_t i0, std::size_t m, double t_ref, bool offsets) const {
+  const bool forgetting = o_.forgetting_time > 0;
+  const double scale = forgetting ? 1.0 / sample(m - 1).w : 1.0;  // the newest weighs 1
+  const double g = o_.gravity;
+  Sums S;
+  const std::size_t size = buf_.size();
+  std::size_t slot = (head_ + i0) % size;  // walk the ring without a division per point
+  for (std::size_t i = i0; i < m; ++i, slot = slot + 1 == size ? 0 : slot + 1) {
+    const Sample& s = buf_[slot];
+    const double tau = s.t - t_ref, w = s.w * scale, wt = w * tau;
+    Vec3 r = s.p;
+    r.z() += 0.5 * g * tau * tau;
+    if (offsets) r -= offset_[i];
+    S.S0 += w, S.S1 += wt, S.S2 += wt * tau;
+    S.Sy += w * r, S.Sty += wt * r, S.Syy += w * r.cwiseProduct(r);
+    if (forgetting) {
+      const double w2 = w * w;
+      S.Q0 += w2, S.Q1 += w2 * tau, S.Q2 += w2 * tau * tau;
+    }
+  }
+  if (!forgetting) S.Q0 = S.S0, S.Q1 = S.S1, S.Q2 = S.S2;
+  return S;
+}
+
+bool BallEstimator::prior_at(double t_ref, Vec6& mu, Mat6& P, Mat6& Pinv) const {
+  const double tau = t_ref - prior_.t;
+  FlightQuery q;
+  q.duration = tau;
+  q.table = false;
+  mu = fly(prior_, q).x;
+  Mat6 Phi = Mat6::Identity();
+  Phi.topRightCorner<3, 3>().diagonal().setConstant(tau);
+  P = Phi * prior_.P * Phi.transpose();
+  Eigen::LDLT<Mat6> ldlt(P);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0).all()) return false;
+  Pinv = ldlt.solve(Mat6::Identity());
+  return true;
+}
+
 bool BallEstimator::fit(Arc& out, double t_min, double t_max, bool use_prior) {
   std::size_t i0 = 0, m = count_;
   while (m > 0 && sample(m - 1).t > t_max) --m;
@@ -352,35 +474,23 @@ bool BallEstimator::fit(Arc& out, double t_min, double t_max, bool use_prior) {
   const bool data_ok = m - i0 >= o_.min_points && t_ref - sample(i0).t >= o_.min_span;
   bool prior = use_prior && prior_.valid;
   if (!data_ok && !prior) return false;
-
-  const double g = o_.gravity, e = o_.table.restitution;
   const bool drag = o_.drag > 0, forgetting = o_.forgetting_time > 0;
-  const double scale = forgetting ? 1.0 / sample(m - 1).w : 1.0;  // the newest weighs 1
   const Vec3 var = o_.measurement_std.cwiseProduct(o_.measurement_std);
 
-  // The prior at t_ref.
   Vec6 mu = Vec6::Zero();
   Mat6 P = Mat6::Zero(), Pinv = Mat6::Zero();
-  if (prior) {
-    const double tau = t_ref - prior_.t;
-    mu = fly(prior_.x, prior_, prior_.t, Stop::Time, tau, NAN, false, drag, e).x;
-    Mat6 Phi = Mat6::Identity();
-    Phi.topRightCorner<3, 3>().diagonal().setConstant(tau);
-    P = Phi * prior_.P * Phi.transpose();
-    Eigen::LDLT<Mat6> ldlt(P);
-    if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0).all()) {
-      Pinv = ldlt.solve(Mat6::Identity());
-    } else {
-      prior = prior_.valid = false;
-      if (!data_ok) return false;
-    }
+  if (prior && !prior_at(t_ref, mu, P, Pinv)) {
+    prior = prior_.valid = false;
+    if (!data_ok) return false;
   }
-
   // With drag: one fixed-point step from the previous estimate (three from scratch).
   Vec6 theta = prior ? mu : Vec6::Zero();
   bool have_guess = prior;
   if (drag && out.valid) {
-    theta = fly(out.x, out, out.t, Stop::Time, t_ref - out.t, NAN, false, true, e).x;
+    FlightQuery q;
+    q.duration = t_ref - out.t;
+    q.table = false;
+    theta = fly(out, q).x;
     have_guess = true;
   }
   const int passes = drag && !have_guess ? 3 : 1;
@@ -390,42 +500,11 @@ bool BallEstimator::fit(Arc& out, double t_min, double t_max, bool use_prior) {
   for (int pass = 0; pass < passes; ++pass) {
     const bool offsets = drag && (have_guess || pass > 0);
     if (offsets) drag_offsets(theta, t_ref, i0, m);
-    double S0 = 0, S1 = 0, S2 = 0, Q0 = 0, Q1 = 0, Q2 = 0;
-    Vec3 Sy = Vec3::Zero(), Sty = Vec3::Zero(), Syy = Vec3::Zero();
-    const std::size_t size = buf_.size();
-    std::size_t slot = (head_ + i0) % size;  // walk the ring without a division per point
-    for (std::size_t i = i0; i < m; ++i, slot = slot + 1 == size ? 0 : slot + 1) {
-      const Sample& s = buf_[slot];
-      const double tau = s.t - t_ref, w = s.w * scale, wt = w * tau;
-      Vec3 r = s.p;
-      r.z() += 0.5 * g * tau * tau;
-      if (offsets) r -= offset_[i];
-      S0 += w, S1 += wt, S2 += wt * tau;
-      Sy += w * r, Sty += wt * r, Syy += w * r.cwiseProduct(r);
-      if (forgetting) {
-        const double w2 = w * w;
-        Q0 += w2, Q1 += w2 * tau, Q2 += w2 * tau * tau;
-      }
-    }
-    if (!forgetting) Q0 = S0, Q1 = S1, Q2 = S2;
-
-    // Data alone: per axis [p; v] = M^-1 [Sy; Sty], covariance var M^-1 Q M^-1.
+    const Sums S = sums(i0, m, t_ref, offsets);
     Vec6 theta_d = Vec6::Zero();
     Mat6 Cd = Mat6::Zero();
     if (data_ok) {
-      Eigen::Matrix2d Mi, Q;
-      const double det = S0 * S2 - S1 * S1;
-      Mi << S2, -S1, -S1, S0;
-      Mi /= det;
-      Q << Q0, Q1, Q1, Q2;
-      const Eigen::Matrix2d MQM = Mi * Q * Mi;
-      for (int a = 0; a < 3; ++a) {
-        theta_d[a] = (S2 * Sy[a] - S1 * Sty[a]) / det;
-        theta_d[3 + a] = (S0 * Sty[a] - S1 * Sy[a]) / det;
-        Cd(a, a) = var[a] * MQM(0, 0);
-        Cd(a, 3 + a) = Cd(3 + a, a) = var[a] * MQM(0, 1);
-        Cd(3 + a, 3 + a) = var[a] * MQM(1, 1);
-      }
+      data_fit(S, var, theta_d, Cd);
       // The post-bounce data reject a prior they disagree with, and drop it
       // once they know every velocity component 10 times better (in
       // variance) by themselves: the prior then adds little, and from then on
@@ -437,31 +516,13 @@ bool BallEstimator::fit(Arc& out, double t_min, double t_max, bool use_prior) {
         if (!(chi2 <= o_.prior_gate) || outgrown) prior = prior_.valid = false;
       }
     }
-    if (prior) {  // information form: the prior plus the data
-      Mat6 L = Pinv, Qe = Pinv;
-      Vec6 eta = Pinv * mu;
-      for (int a = 0; a < 3; ++a) {
-        const int i = a, j = 3 + a;
-        L(i, i) += S0 / var[a], L(i, j) += S1 / var[a], L(j, i) += S1 / var[a], L(j, j) += S2 / var[a];
-        Qe(i, i) += Q0 / var[a], Qe(i, j) += Q1 / var[a], Qe(j, i) += Q1 / var[a], Qe(j, j) += Q2 / var[a];
-        eta[i] += Sy[a] / var[a], eta[j] += Sty[a] / var[a];
-      }
-      const Eigen::LDLT<Mat6> ldlt(L);
-      theta = ldlt.solve(eta);
-      const Mat6 Li = ldlt.solve(Mat6::Identity());
-      C = forgetting ? Mat6(Li * Qe * Li) : Li;
+    if (prior) {
+      with_prior(S, var, mu, Pinv, forgetting, theta, C);
     } else {
       theta = theta_d;
       C = Cd;
     }
-    // Weighted residual RMS over sigma, from the sums.
-    double chi = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      const double pa = theta[a], va = theta[3 + a];
-      const double res = Syy[a] - 2 * (pa * Sy[a] + va * Sty[a]) + pa * pa * S0 + 2 * pa * va * S1 + va * va * S2;
-      chi += std::max(res, 0.0) / var[a];
-    }
-    rms = std::sqrt(chi / (3.0 * S0));
+    rms = fit_rms(S, var, theta);
   }
   if (!theta.allFinite() || !C.allFinite()) return false;
   out.valid = true;
@@ -477,17 +538,18 @@ bool BallEstimator::fit(Arc& out, double t_min, double t_max, bool use_prior) {
 // --- bounces --------------------------------------------------------------------
 
 void BallEstimator::carry_through_bounce(const Arc& arc, double t_bounce, double t_now, bool refit) {
-  const bool drag = o_.drag > 0;
-  const double e = o_.table.restitution;
+  FlightQuery q;
   Arc src = arc;
   if (refit) {  // the arc from the points before the bounce only
     Arc pre = fit_;
     if (fit(pre, -kInf, t_bounce - o_.bounce_guard, true)) {
-      const Flight f = fly(pre.x, pre, pre.t, Stop::Time, t_now - pre.t, NAN, true, drag, e);
+      q.duration = t_now - pre.t;
+      const Flight f = fly(pre, q);
       if (f.valid && f.bounces > 0) src = pre, t_bounce = pre.t + f.tau_bounce;
     }
   }
-  const Flight f = fly(src.x, src, src.t, Stop::Time, t_now - src.t, NAN, true, drag, e);
+  q.duration = t_now - src.t;
+  const Flight f = fly(src, q);
   if (f.valid && f.bounces > 0) {
     prior_ = Arc{};
     prior_.valid = true;
@@ -530,7 +592,9 @@ bool BallEstimator::fallback_split() {
 
   bool carried = false;
   if (have_pre) {
-    const Flight f = fly(pre.x, pre, pre.t, Stop::Time, t_now - pre.t, NAN, true, o_.drag > 0, o_.table.restitution);
+    FlightQuery q;
+    q.duration = t_now - pre.t;
+    const Flight f = fly(pre, q);
     if (f.valid && f.bounces > 0 && std::abs(pre.t + f.tau_bounce - t_split) < 5e-3) {
       carry_through_bounce(pre, pre.t + f.tau_bounce, t_now, false);
       carried = true;
@@ -553,7 +617,7 @@ bool BallEstimator::fallback_split() {
 
 void BallEstimator::add(double t, const Eigen::Vector3d& p) {
   if (!std::isfinite(t)) throw std::invalid_argument("t must be finite, got " + std::to_string(t));
-  if (!p.allFinite()) throw std::invalid_argument("p contains NaN or infinite values");
+  check::finite(p, "p");
   if (!std::isnan(last_t_) && t < last_t_)
     throw std::invalid_argument("t = " + std::to_string(t) + " s is earlier than the previous measurement's " +
                                 std::to_string(last_t_) + " s");
@@ -565,11 +629,12 @@ void BallEstimator::add(double t, const Eigen::Vector3d& p) {
   // left out (at most ~1 frame): on the wrong arc it would be an outlier.
   bool ambiguous = false;
   if (const Arc* a = active(); a && t > a->t) {
-    const bool drag = o_.drag > 0;
-    const double e = o_.table.restitution;
-    const Flight fb = fly(a->x, *a, a->t, Stop::Time, t - a->t, NAN, true, drag, e);
+    FlightQuery q;
+    q.duration = t - a->t;
+    const Flight fb = fly(*a, q);
     if (fb.valid && fb.bounces > 0) {
-      const Flight ff = fly(a->x, *a, a->t, Stop::Time, t - a->t, NAN, false, drag, e);
+      q.table = false;
+      const Flight ff = fly(*a, q);
       const Vec3& s = o_.measurement_std;
       const Vec3 pb = fb.x.head<3>(), pf = ff.x.head<3>();
       const double sep = (pb - pf).cwiseQuotient(s).norm();
@@ -593,7 +658,10 @@ BallState3 BallEstimator::state(double t) const {
   const Arc* a = active();
   if (!a) return s;
   const double tau = t - a->t;
-  const Flight f = fly(a->x, *a, a->t, Stop::Time, tau, NAN, tau > 0, o_.drag > 0, o_.table.restitution);
+  FlightQuery q;
+  q.duration = tau;
+  q.table = tau > 0;
+  const Flight f = fly(*a, q);
   if (!f.valid) return s;
   s.valid = true;
   s.position = f.x.head<3>();
@@ -608,10 +676,16 @@ Crossing BallEstimator::predict_crossing(double x_plane) const {
   Crossing c;
   const Arc* a = active();
   if (!a) return c;
-  const Flight f = fly(a->x, *a, a->t, Stop::Plane, o_.max_horizon, x_plane, true, o_.drag > 0, o_.table.restitution);
+  FlightQuery q;
+  q.stop = FlightQuery::Stop::Plane;
+  q.duration = o_.max_horizon;
+  q.x_plane = x_plane;
+  const Flight f = fly(*a, q);
   if (!f.valid) return c;
+  q.drag = false;
   const auto J = jacobian<3>(a->x, [&](const Vec6& x, double e, Eigen::Vector3d& out) {
-    const Flight fl = fly(x, *a, a->t, Stop::Plane, o_.max_horizon, x_plane, true, false, e);
+    q.restitution = e;
+    const Flight fl = fly(x, *a, q);
     out << fl.tau, fl.x[1], fl.x[2];
     return fl.valid;
   });

@@ -95,17 +95,9 @@ class Reader {
   std::set<std::string> used_;
 };
 
-Scenario from_table(const toml::table& root) {
-  Scenario s;
-  Reader r(&root, "");
-  r.text("name", s.name);
-  r.text("mode", s.mode);
-  r.text("hand_urdf", s.hand_urdf);
-  r.text("arm_urdf", s.arm_urdf);
-  r.number("duration", s.duration);
-
+void read_world(Reader& r, WorldOptions& w) {
   Reader ball = r.sub("ball");
-  BallParams& b = s.world.ball;
+  BallParams& b = w.ball;
   ball.number("radius", b.radius);
   ball.number("mass", b.mass);
   ball.number("restitution", b.restitution);
@@ -115,7 +107,7 @@ Scenario from_table(const toml::table& root) {
   ball.finish();
 
   Reader table = r.sub("table");
-  TableParams& t = s.world.table;
+  TableParams& t = w.table;
   table.number("top_z", t.top_z);
   table.number("x_min", t.x_min);
   table.number("x_max", t.x_max);
@@ -126,20 +118,22 @@ Scenario from_table(const toml::table& root) {
   table.finish();
 
   Reader rel = r.sub("release");
-  rel.vec3("position", s.world.release.position);
-  rel.vec3("velocity", s.world.release.velocity);
-  rel.vec3("spin", s.world.release.spin);
+  rel.vec3("position", w.release.position);
+  rel.vec3("velocity", w.release.velocity);
+  rel.vec3("spin", w.release.spin);
   rel.finish();
+}
 
+void read_camera(Reader& r, CameraSettings& c) {
   Reader cam = r.sub("camera");
-  cam.integer("width", s.camera.width);
-  cam.integer("height", s.camera.height);
-  cam.number("rate_hz", s.camera.rate_hz);
-  cam.number("noise_std", s.camera.noise_std);
-  cam.number("exposure", s.camera.exposure);
-  cam.vec3("stereo_eye", s.camera.stereo_eye);
-  cam.vec3("stereo_target", s.camera.stereo_target);
-  cam.number("stereo_fov_deg", s.camera.stereo_fov_deg);
+  cam.integer("width", c.width);
+  cam.integer("height", c.height);
+  cam.number("rate_hz", c.rate_hz);
+  cam.number("noise_std", c.noise_std);
+  cam.number("exposure", c.exposure);
+  cam.vec3("stereo_eye", c.stereo_eye);
+  cam.vec3("stereo_target", c.stereo_target);
+  cam.number("stereo_fov_deg", c.stereo_fov_deg);
   for (Reader& o : cam.tables("occluders")) {
     Occluder occ;
     o.vec3("center", occ.center);
@@ -147,10 +141,13 @@ Scenario from_table(const toml::table& root) {
     o.number("gray", occ.gray);
     o.finish();
     if ((occ.size.array() <= 0).any()) fail("camera.occluders", "size must be positive");
-    s.camera.occluders.push_back(occ);
+    c.occluders.push_back(occ);
   }
   cam.finish();
+}
 
+// [lines] and [control] (the servo bandwidth is the world's).
+void read_control(Reader& r, Scenario& s) {
   Reader lines = r.sub("lines");
   lines.number("x1", s.control.x1);
   lines.number("x2", s.control.x2);
@@ -168,9 +165,10 @@ Scenario from_table(const toml::table& root) {
   ctl.number("reach_tolerance", s.control.reach_tolerance);
   ctl.number("servo_bandwidth_hz", s.world.servo.bandwidth_hz);
   ctl.finish();
+}
 
+void read_perturbations(Reader& r, Perturbations& P) {
   Reader pt = r.sub("perturbations");
-  Perturbations& P = s.perturbations;
   pt.number("lateral_velocity_std", P.lateral_velocity_std);
   pt.number("lateral_velocity_max", P.lateral_velocity_max);
   pt.number("release_position_std", P.release_position_std);
@@ -182,7 +180,10 @@ Scenario from_table(const toml::table& root) {
   pt.number("dropped_frames", P.dropped_frames);
   pt.integer("extra_latency_max", P.extra_latency_max);
   pt.finish();
+}
 
+// [planner]: the candidate heights z_c and the lateral rows from their ranges.
+void read_planner(Reader& r, Scenario& s) {
   Reader pl = r.sub("planner");
   double z_min = -0.02, z_max = 0.02, z_step = 0.002;
   pl.number("z_min", z_min);
@@ -197,8 +198,8 @@ Scenario from_table(const toml::table& root) {
   pl.number("ball_speed_x", s.planner.ball_speed_x);
   pl.finish();
   if (!(z_step > 0) || !(z_max >= z_min)) fail("planner", "needs z_step > 0 and z_max >= z_min");
-  // Counts are bounded as doubles before any int conversion: a tiny step gave
-  // an out-of-range (undefined) cast for z and an endless loop for y.
+  // Counts are bounded as doubles before any int conversion: a tiny step
+  // would overflow the cast for z and never end the loop for y.
   const double nz = std::floor((z_max - z_min) / z_step + 1e-9) + 1;
   if (!(nz <= 1000)) fail("planner", "more than 1000 candidates");
   s.planner.z_c.clear();
@@ -213,9 +214,30 @@ Scenario from_table(const toml::table& root) {
     if (std::abs(y) > 1e-9) s.lateral_rows.push_back(y);
   }
   if (s.lateral_rows.size() > 50) fail("planner", "more than 50 lateral rows");
+}
+
+Scenario from_table(const toml::table& root) {
+  Scenario s;
+  Reader r(&root, "");
+  r.text("name", s.name);
+  std::string mode = to_string(s.mode);
+  r.text("mode", mode);
+  r.text("hand_urdf", s.hand_urdf);
+  r.text("arm_urdf", s.arm_urdf);
+  r.number("duration", s.duration);
+  read_world(r, s.world);
+  read_camera(r, s.camera);
+  read_control(r, s);
+  read_perturbations(r, s.perturbations);
+  read_planner(r, s);
   s.planner.ball_radius = s.world.ball.radius;
   s.planner.x2 = s.control.x2;
   r.finish();
+  try {
+    s.mode = mode_from_string(mode);  // after the keys: an unknown key or a wrong type is reported first
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("scenario: ") + e.what());
+  }
   validate(s);
   return s;
 }

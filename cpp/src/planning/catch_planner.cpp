@@ -192,6 +192,33 @@ Eigen::VectorXd standby_configuration(const HandModel& hand, const std::vector<E
 
 double line1_position(double v_x, double dt_max, double x_c) { return -v_x * dt_max + x_c; }
 
+namespace {
+
+// The standby between the feasible goals, the transition times from it and
+// the lines; left undefined when nothing is catchable.
+void plan_standby_and_lines(const HandModel& hand, CatchPlan& plan) {
+  const PlannerOptions& o = plan.options;
+  std::vector<Eigen::VectorXd> goals;
+  for (const auto& c : plan.candidates)
+    if (c.feasible) goals.push_back(c.q_goal);
+  plan.x2 = o.x2;
+  plan.x3 = o.x_c;
+  if (goals.empty()) return;
+  plan.q_standby = standby_configuration(hand, goals, o.standby_open_deg * kDeg);
+  const Eigen::VectorXd vmax = hand.velocity_limits();
+  plan.transition_times = Eigen::MatrixXd::Constant(plan.candidates.size(), hand.n_joints(), NAN);
+  plan.dt_max = 0;
+  for (std::size_t i = 0; i < plan.candidates.size(); ++i) {
+    if (!plan.candidates[i].feasible) continue;
+    const Eigen::VectorXd t = (plan.candidates[i].q_goal - plan.q_standby).cwiseAbs().cwiseQuotient(vmax);
+    plan.transition_times.row(i) = t.transpose();
+    plan.dt_max = std::max(plan.dt_max, t.maxCoeff());
+  }
+  plan.x1 = line1_position(o.ball_speed_x, plan.dt_max, o.x_c);
+}
+
+}  // namespace
+
 CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options) {
   check_options(hand, options);
   CatchPlan plan;
@@ -258,23 +285,7 @@ CatchPlan plan_catch_grasps(const HandModel& hand, const PlannerOptions& options
     plan.candidates.push_back(c);
   }
 
-  std::vector<Eigen::VectorXd> goals;
-  for (const auto& c : plan.candidates)
-    if (c.feasible) goals.push_back(c.q_goal);
-  plan.x2 = o.x2;
-  plan.x3 = o.x_c;
-  if (goals.empty()) return plan;  // nothing catchable: standby and lines undefined
-  plan.q_standby = standby_configuration(hand, goals, o.standby_open_deg * kDeg);
-  const Eigen::VectorXd vmax = hand.velocity_limits();
-  plan.transition_times = Eigen::MatrixXd::Constant(plan.candidates.size(), hand.n_joints(), NAN);
-  plan.dt_max = 0;
-  for (std::size_t i = 0; i < plan.candidates.size(); ++i) {
-    if (!plan.candidates[i].feasible) continue;
-    const Eigen::VectorXd t = (plan.candidates[i].q_goal - plan.q_standby).cwiseAbs().cwiseQuotient(vmax);
-    plan.transition_times.row(i) = t.transpose();
-    plan.dt_max = std::max(plan.dt_max, t.maxCoeff());
-  }
-  plan.x1 = line1_position(o.ball_speed_x, plan.dt_max, o.x_c);
+  plan_standby_and_lines(hand, plan);
   return plan;
 }
 

@@ -7,15 +7,12 @@
 namespace ndacatch {
 namespace {
 
-
 [[noreturn]] void fail(const std::string& key, const std::string& what) {
   throw std::invalid_argument("scenario: " + key + ": " + what);
 }
 }  // namespace
 
 void validate(const Scenario& s) {
-  if (s.mode != "paper" && s.mode != "predictive" && s.mode != "arm")
-    fail("mode", "must be \"paper\", \"predictive\" or \"arm\", got \"" + s.mode + "\"");
   if (!(s.control.reach_tolerance >= 0 && s.control.reach_tolerance <= 0.1))
     fail("control.reach_tolerance", "must be in [0, 0.1] m");
   if (!(s.duration > 0 && s.duration <= 60)) fail("duration", "must be in (0, 60] s");
@@ -74,7 +71,7 @@ void validate(const Scenario& s) {
 
 PlannerOptions planner_options(const Scenario& s) {
   PlannerOptions o = s.planner;
-  o.y_extra = s.mode != "paper" ? s.lateral_rows : std::vector<double>{};
+  o.y_extra = predicts(s.mode) ? s.lateral_rows : std::vector<double>{};
   return o;
 }
 

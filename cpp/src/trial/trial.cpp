@@ -4,54 +4,28 @@
 #include <chrono>
 #include <deque>
 #include <random>
-#include <set>
 
+#include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/estimation/ball_estimator.hpp"
+#include "ndacatch/sim/world.hpp"
+#include "ndacatch/trial/referee.hpp"
+#include "ndacatch/trial/world_scene.hpp"
 #include "ndacatch/vision/blob_tracker.hpp"
 #include "ndacatch/vision/camera.hpp"
-#include "ndacatch/grasp/grasp_matrix.hpp"
-#include "ndacatch/grasp/manipulability.hpp"
-#include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/vision/render.hpp"
 #include "ndacatch/vision/triangulation.hpp"
-#include "ndacatch/sim/world.hpp"
-#include "ndacatch/trial/world_scene.hpp"
 
 namespace ndacatch {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double us_since(Clock::time_point a) { return std::chrono::duration<double, std::micro>(Clock::now() - a).count(); }
 
-// sigma of the grasp the hand actually holds: one hard-finger contact per
-// touching finger (the mean of its contact points), G about the ball's centre.
-double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
-                      const std::vector<WorldContact>& contacts) {
-  std::vector<FingerContact> fc;
-  for (int f = 0; f < hand.n_fingers(); ++f) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-    int k = 0;
-    for (const auto& c : contacts)
-      if (c.finger == f) {
-        p += c.point;
-        n += c.normal;
-        ++k;
-      }
-    if (k == 0 || n.norm() < 1e-9) continue;
-    fc.push_back({f, p / k, n.normalized(), ContactModel::HardFinger});
-  }
-  if (fc.empty()) return NAN;
-  Eigen::MatrixXd P(fc.size(), 3), N(fc.size(), 3);
-  for (std::size_t i = 0; i < fc.size(); ++i) {
-    P.row(i) = fc[i].point.transpose();
-    N.row(i) = fc[i].normal.transpose();
-  }
-  try {
-    const Eigen::MatrixXd G = grasp_matrix(P, N, std::vector<ContactModel>(fc.size(), ContactModel::HardFinger), center);
-    return manipulability(G, hand.hand_jacobian(q, fc)).sigma;
-  } catch (const std::invalid_argument&) {
-    return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
-  }
+// Runs f, and appends its duration (us) to `out` when timing.
+template <class F>
+void timed(bool timing, std::vector<double>& out, F&& f) {
+  const auto t0 = Clock::now();
+  f();
+  if (timing) out.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
 }
 
 // One camera of the trial: its renderer, tracker, image and latest measurement.
@@ -75,6 +49,211 @@ struct Eye {
   BallMeasurement m;
 };
 
+// The seed's camera; the predictive modes add the second of a stereo pair.
+std::vector<Eye> make_eyes(const Scenario& sc) {
+  const bool stereo = predicts(sc.mode);
+  const CameraSettings& c = sc.camera;
+  std::vector<Eye> eyes;
+  eyes.emplace_back(Camera::high_speed_default(c.width, c.height), sc.world.ball.radius, stereo);
+  if (stereo)
+    eyes.emplace_back(Camera::look_at(c.stereo_eye, c.stereo_target, Eigen::Vector3d::UnitZ(), c.width, c.height,
+                                      c.stereo_fov_deg * M_PI / 180.0),
+                      sc.world.ball.radius, true);
+  return eyes;
+}
+
+// The scenario's occluders as boxes only the cameras see.
+std::vector<Box> occluder_boxes(const Scenario& sc) {
+  std::vector<Box> boxes;
+  for (const auto& o : sc.camera.occluders) {
+    Box b;
+    b.pose = Eigen::Isometry3d(Eigen::Translation3d(o.center));
+    b.size = o.size;
+    b.color = Eigen::Vector3d::Constant(o.gray);
+    b.id = 4;
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+// Checks what the world and the controller cannot, then draws the trial's perturbations.
+TrialDraw checked_draw(const Scenario& sc, const HandModel& hand, std::uint64_t seed) {
+  validate(sc);
+  const TrialDraw draw = draw_perturbations(sc, seed);
+  if (sc.mode == Mode::Arm && hand.n_arm_joints() == 0)
+    throw std::invalid_argument("mode \"arm\" needs a hand on an arm (an ArmHand), this hand has no arm joints");
+  return draw;
+}
+
+// Everything one trial owns; the constructor is the setup stage.
+struct TrialState {
+  struct Command {
+    Eigen::VectorXd q, arm_q;
+  };
+
+  TrialState(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed)
+      : sc(sc), plan(plan), draw(checked_draw(sc, hand, seed)), wo(perturbed_world(sc, draw, plan.q_standby)),
+        world(hand, wo), shown_hand(hand), eyes(make_eyes(sc)), estimator(estimator_options(sc)),
+        controller(plan, hand, sc.control, sc.mode), rng(seed), drop_rng(seed ^ 0x64726f7066726d73ull),
+        occluders(occluder_boxes(sc)), referee(sc, hand, plan), n_arm(hand.n_arm_joints()),
+        pose(hand.n_joints() + n_arm) {
+    render_options.noise_std = draw.camera_noise_std;
+    render_options.rng = &rng;
+    render_options.exposure = sc.camera.exposure;
+    for (int i = 0; i < sc.control.latency_ticks + draw.extra_latency; ++i)
+      pending.push_back({plan.q_standby, controller.arm_targets()});
+  }
+  TrialState(const TrialState&) = delete;  // render_options points at rng
+  TrialState& operator=(const TrialState&) = delete;
+
+  const Scenario& sc;
+  const CatchPlan& plan;
+  const TrialDraw draw;
+  const WorldOptions wo;
+  World world;
+  HandModel shown_hand;  // the hand as the cameras see it (the pose cache may lag the arm)
+  std::vector<Eye> eyes;
+  BallEstimator estimator;
+  PhaseController controller;
+  std::mt19937_64 rng;       // sensor noise
+  std::mt19937_64 drop_rng;  // dropped frames
+  std::uniform_real_distribution<double> U{0.0, 1.0};
+  RenderOptions render_options;
+  HandPoseCache pose_cache;
+  const std::vector<Box> occluders;
+  Referee referee;
+  const int n_arm;
+  std::deque<Command> pending;  // commands waiting out the latency
+  Eigen::VectorXd pose;         // scratch: hand and arm coordinates
+  TrueState truth;              // this tick's
+  BallObservation obs;          // this tick's
+  int dropped_frames = 0;
+};
+
+void step(TrialState& s) {
+  s.world.step();
+  s.truth.t = s.world.time();
+}
+
+// The true state, then what the cameras see of it (render, then track).
+void sense(TrialState& s, bool timing, StageTimes& times) {
+  timed(timing, times.render, [&] {
+    World& w = s.world;
+    TrueState& truth = s.truth;
+    truth.ball = w.ball_position();
+    truth.q = w.q();
+    truth.arm_q = w.arm_q();
+    s.pose << truth.q, w.hand().arm_q();  // the model's arm_q: the simulated one, within the limits
+    const Eigen::VectorXd& shown = s.pose_cache.update(s.pose);
+    if (s.n_arm > 0) s.shown_hand.set_arm_q(shown.tail(s.n_arm));
+    const Scene scene = make_scene(s.shown_hand, shown.head(truth.q.size()), truth.ball, w.ball_velocity(), s.wo, {},
+                                   s.occluders, s.pose_cache.moving());
+    for (Eye& e : s.eyes) e.renderer.render(scene, e.image.data(), e.image.size(), s.render_options);
+  });
+  timed(timing, times.track, [&] {
+    const double p_drop = s.sc.perturbations.dropped_frames;
+    for (Eye& e : s.eyes) {
+      const bool dropped = p_drop > 0 && s.U(s.drop_rng) < p_drop;
+      e.m = BallMeasurement{};  // a dropped frame never reaches the tracker
+      if (dropped) ++s.dropped_frames;
+      else e.m = e.tracker.update(e.image.data(), e.camera.width(), e.camera.height());
+    }
+  });
+}
+
+// The observation the controller gets: the seed's plane estimate, or a
+// stereo point fed to the estimator and its predicted crossing.
+void estimate(TrialState& s) {
+  BallObservation& obs = s.obs;
+  obs = BallObservation{};
+  obs.t = s.truth.t;
+  const BallMeasurement& m0 = s.eyes[0].m;
+  if (!predicts(s.sc.mode)) {
+    obs.found = m0.found && m0.world.has_value();  // the seed's estimate on the plane y = 0
+    if (obs.found) obs.position = *m0.world;
+    return;
+  }
+  if (m0.found && s.eyes[1].m.found) {
+    const BallMeasurement& m1 = s.eyes[1].m;
+    try {
+      obs.position = triangulate(s.eyes[0].camera, Eigen::Vector2d(m0.u, m0.v), s.eyes[1].camera,
+                                 Eigen::Vector2d(m1.u, m1.v));
+      obs.found = true;
+      s.estimator.add(obs.t, obs.position);
+    } catch (const std::invalid_argument&) {
+      obs.found = false;  // rays too close to parallel or behind a camera: no 3D point this tick
+    }
+  }
+  if (s.estimator.ready()) {
+    const Crossing c = s.estimator.predict_crossing(s.sc.planner.x_c);
+    obs.prediction_valid = c.valid;
+    obs.t_cross = c.t;
+    obs.yz_cross = c.yz;
+    obs.vx_cross = c.velocity.x();
+  }
+}
+
+// The controller's command, applied `latency_ticks` (plus the drawn extra) later.
+void act(TrialState& s) {
+  const Eigen::VectorXd& q_cmd = s.controller.update(s.obs);
+  s.pending.push_back({q_cmd, s.controller.arm_targets()});
+  s.world.set_joint_targets(s.pending.front().q);
+  if (s.n_arm > 0) s.world.set_arm_targets(s.pending.front().arm_q);
+  s.pending.pop_front();
+}
+
+void record(const TrialState& s, int tick, TrialLog& log) {
+  const TrueState& truth = s.truth;
+  log.t(tick) = truth.t;
+  log.ball_true.row(tick) = truth.ball.transpose();
+  log.ball_measured.row(tick) = s.obs.found ? Eigen::RowVector3d(s.obs.position.transpose())
+                                            : Eigen::RowVector3d::Constant(NAN);
+  log.confidence(tick) = s.eyes[0].m.confidence;
+  log.q.row(tick) = truth.q.transpose();
+  log.q_target.row(tick) = s.world.reference().target().transpose();
+  if (s.n_arm > 0) {
+    log.arm_q.row(tick) = truth.arm_q.transpose();
+    log.arm_q_target.row(tick) = s.world.arm_reference().target().transpose();
+  }
+  log.phase(tick) = static_cast<int>(s.controller.phase());
+}
+
+// The referee's look at this tick's true state; true once the outcome is decided.
+bool judge(TrialState& s) {
+  TrueState& truth = s.truth;
+  truth.ball_velocity = s.world.ball_velocity();
+  if (s.n_arm > 0) truth.arm_qd = s.world.arm_qd();
+  truth.contacts = s.world.contacts();
+  truth.hand = &s.world.hand();
+  return s.referee.observe(truth, s.controller);
+}
+
+// The result: the referee's verdict and the controller's events.
+void conclude(TrialState& s, TrialResult& r) {
+  const ControllerEvents& e = s.controller.events();
+  r.outcome = s.referee.judge(e);
+  const Verdict& v = s.referee.verdict();
+  r.detail = v.detail;
+  r.t_contact = v.t_contact;
+  r.catch_point = v.catch_point;
+  r.fingers_holding = v.fingers_holding;
+  r.sigma_achieved = v.sigma_achieved;
+  r.lateral_deviation = v.lateral_deviation;
+  r.arm_limit_excess = v.arm_limit_excess;
+  r.arm_speed_ratio = v.arm_speed_ratio;
+  r.dropped_frames = s.dropped_frames;
+  r.reach_error = e.reach_error;
+  r.t_line1 = e.t_line1;
+  r.t_line2 = e.t_line2;
+  r.t_close = e.t_close;
+  r.t_arrival = e.t_arrival;
+  r.z1 = e.z1;
+  r.z2 = e.z2;
+  r.candidate = e.candidate;
+  r.candidate_line1 = e.candidate_line1;
+  if (r.candidate >= 0) r.sigma_planned = s.plan.candidates[r.candidate].sigma;
+}
+
 }  // namespace
 
 BallEstimatorOptions estimator_options(const Scenario& sc) {
@@ -85,25 +264,6 @@ BallEstimatorOptions estimator_options(const Scenario& sc) {
   o.impact_step = sc.world.dt;  // the world resolves an impact at the end of its step
   o.restitution_std = std::max(o.restitution_std, sc.perturbations.restitution_std);
   return o;
-}
-
-TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0x70657274u};
-  std::mt19937_64 rng(seq);
-  std::normal_distribution<double> N(0.0, 1.0);
-  const Perturbations& P = sc.perturbations;
-  TrialDraw d;
-  d.lateral_velocity = P.lateral_velocity_std * N(rng);
-  for (int k = 0; k < 3; ++k) d.release_offset(k) = P.release_position_std * N(rng);
-  d.speed_scale = 1.0 + P.release_speed_std * N(rng);
-  for (int k = 0; k < 3; ++k) d.spin_offset(k) = P.release_spin_std * N(rng);
-  d.restitution = std::clamp(sc.world.ball.restitution + P.restitution_std * N(rng), 0.0, 1.0);
-  d.friction = std::max(0.0, sc.world.ball.friction + P.friction_std * N(rng));
-  d.camera_noise_std = std::clamp(sc.camera.noise_std + P.camera_noise_std * N(rng), 0.0, 36.0);
-  d.extra_latency = static_cast<int>(rng() % static_cast<std::uint64_t>(P.extra_latency_max + 1));
-  // Appended after the others, so that older scenarios draw what they drew.
-  d.lateral_velocity += P.lateral_velocity_max * std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
-  return d;
 }
 
 void TrialLog::resize(Eigen::Index n, Eigen::Index joints, Eigen::Index arm_joints) {
@@ -120,242 +280,28 @@ void TrialLog::resize(Eigen::Index n, Eigen::Index joints, Eigen::Index arm_join
 
 TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
                       const TrialOptions& opt) {
-  validate(sc);
-  const TrialDraw draw = draw_perturbations(sc, seed);
-  WorldOptions wo = sc.world;
-  wo.q_initial = plan.q_standby;
-  wo.release.position += draw.release_offset;
-  wo.release.velocity *= draw.speed_scale;
-  wo.release.spin = wo.release.spin * draw.speed_scale + draw.spin_offset;  // a chute's rolling spin scales too
-  wo.ball.restitution = draw.restitution;
-  wo.ball.friction = draw.friction;
-  wo.bounce_lateral_velocity = draw.lateral_velocity;
-  if (wo.release.position.z() < wo.table.top_z + wo.ball.radius)
-    wo.release.position.z() = wo.table.top_z + wo.ball.radius;
-  const bool predictive = sc.mode != "paper", with_arm = sc.mode == "arm";
-  if (with_arm && hand.n_arm_joints() == 0)
-    throw std::invalid_argument("mode \"arm\" needs a hand on an arm (an ArmHand), this hand has no arm joints");
-  World world(hand, wo);
-  HandModel shown_hand = hand;  // the hand as the cameras see it (the pose cache may lag the arm)
-  // The seed's camera; the predictive mode adds the second of a stereo pair.
-  std::vector<Eye> eyes;
-  eyes.emplace_back(Camera::high_speed_default(sc.camera.width, sc.camera.height), sc.world.ball.radius, predictive);
-  if (predictive)
-    eyes.emplace_back(Camera::look_at(sc.camera.stereo_eye, sc.camera.stereo_target, Eigen::Vector3d::UnitZ(),
-                                      sc.camera.width, sc.camera.height, sc.camera.stereo_fov_deg * M_PI / 180.0),
-                      sc.world.ball.radius, true);
-  BallEstimator estimator(estimator_options(sc));
-  PhaseController controller(plan, hand, sc.control, predictive, with_arm);
-  std::mt19937_64 rng(seed);                                       // sensor noise
-  std::mt19937_64 drop_rng(seed ^ 0x64726f7066726d73ull);          // dropped frames
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  RenderOptions ro;
-  ro.noise_std = draw.camera_noise_std;
-  ro.rng = &rng;
-  ro.exposure = sc.camera.exposure;
-  HandPoseCache pose_cache;
-  std::vector<Box> occluders;
-  for (const auto& o : sc.camera.occluders) {
-    Box b;
-    b.pose = Eigen::Isometry3d(Eigen::Translation3d(o.center));
-    b.size = o.size;
-    b.color = Eigen::Vector3d::Constant(o.gray);
-    b.id = 4;
-    occluders.push_back(b);
-  }
-
-  const double dt = sc.world.dt;
-  const int n = static_cast<int>(std::lround(sc.duration / dt));
+  TrialState s(sc, hand, plan, seed);  // setup
   TrialResult r;
   r.seed = seed;
-  r.draw = draw;
-  const int n_arm = hand.n_arm_joints();
-  if (opt.log) r.log.resize(n, hand.n_joints(), n_arm);
-  struct Command { Eigen::VectorXd q, arm_q; };
-  std::deque<Command> pending;  // commands waiting out the latency
-  for (int i = 0; i < sc.control.latency_ticks + draw.extra_latency; ++i)
-    pending.push_back({plan.q_standby, controller.arm_targets()});
-  const Eigen::MatrixX2d arm_limits = hand.arm_joint_limits();
-  const Eigen::VectorXd arm_speed = hand.arm_velocity_limits();
-  Eigen::VectorXd pose(hand.n_joints() + n_arm);
-
-  // Referee state.
-  bool contact = false, crossed_line2 = false, between_fingers = false;
-  Eigen::Vector3d p_contact = Eigen::Vector3d::Zero();
-  double t_judge = INFINITY;
+  r.draw = s.draw;
+  const int n = static_cast<int>(std::lround(sc.duration / sc.world.dt));
+  if (opt.log) r.log.resize(n, hand.n_joints(), s.n_arm);
+  const bool timing = opt.time_stages;
   bool decided = false;
-  bool late_on_arrival = false, readiness_checked = false;
-
   int tick = 0;
   for (; tick < n && !decided; ++tick) {
-    auto t0 = Clock::now();
-    world.step();
-    const double t = world.time();
-    if (opt.time_stages) r.times.physics.push_back(us_since(t0));
-
-    t0 = Clock::now();
-    const Eigen::Vector3d ball = world.ball_position();
-    const Eigen::VectorXd q_now = world.q(), arm_now = world.arm_q();
-    pose << q_now, world.hand().arm_q();  // the model's arm_q: the simulated one, within the limits
-    const Eigen::VectorXd& shown = pose_cache.update(pose);
-    if (n_arm > 0) shown_hand.set_arm_q(shown.tail(n_arm));
-    const Scene scene = make_scene(shown_hand, shown.head(hand.n_joints()), ball, world.ball_velocity(), wo, {}, occluders,
-                                   pose_cache.moving());
-    for (Eye& e : eyes) e.renderer.render(scene, e.image.data(), e.image.size(), ro);
-    if (opt.time_stages) r.times.render.push_back(us_since(t0));
-
-    t0 = Clock::now();
-    for (Eye& e : eyes) {
-      const bool dropped = sc.perturbations.dropped_frames > 0 && U(drop_rng) < sc.perturbations.dropped_frames;
-      e.m = BallMeasurement{};  // a dropped frame never reaches the tracker
-      if (dropped) ++r.dropped_frames;
-      else e.m = e.tracker.update(e.image.data(), e.camera.width(), e.camera.height());
-    }
-    if (opt.time_stages) r.times.track.push_back(us_since(t0));
-
-    t0 = Clock::now();
-    BallObservation obs;
-    obs.t = t;
-    const BallMeasurement& m = eyes[0].m;
-    if (!predictive) {
-      obs.found = m.found && m.world.has_value();  // the seed's estimate on the plane y = 0
-      if (obs.found) obs.position = *m.world;
-    } else if (eyes[0].m.found && eyes[1].m.found) {
-      try {
-        obs.position = triangulate(eyes[0].camera, Eigen::Vector2d(eyes[0].m.u, eyes[0].m.v), eyes[1].camera,
-                                   Eigen::Vector2d(eyes[1].m.u, eyes[1].m.v));
-        obs.found = true;
-        estimator.add(t, obs.position);
-      } catch (const std::invalid_argument&) {
-        obs.found = false;  // rays too close to parallel or behind a camera: no 3D point this tick
-      }
-    }
-    if (predictive && estimator.ready()) {
-      const Crossing c = estimator.predict_crossing(sc.planner.x_c);
-      obs.prediction_valid = c.valid;
-      obs.t_cross = c.t;
-      obs.yz_cross = c.yz;
-      obs.vx_cross = c.velocity.x();
-    }
-    const Eigen::VectorXd& q_cmd = controller.update(obs);
-    pending.push_back({q_cmd, controller.arm_targets()});
-    world.set_joint_targets(pending.front().q);  // the command of `latency_ticks` frames ago
-    if (n_arm > 0) world.set_arm_targets(pending.front().arm_q);
-    pending.pop_front();
-    if (opt.time_stages) r.times.control.push_back(us_since(t0));
-
-    if (opt.log) {
-      r.log.t(tick) = t;
-      r.log.ball_true.row(tick) = ball.transpose();
-      r.log.ball_measured.row(tick) = obs.found ? Eigen::RowVector3d(obs.position.transpose())
-                                                : Eigen::RowVector3d::Constant(NAN);
-      r.log.confidence(tick) = m.confidence;
-      r.log.q.row(tick) = q_now.transpose();
-      r.log.q_target.row(tick) = world.reference().target().transpose();
-      if (n_arm > 0) {
-        r.log.arm_q.row(tick) = arm_now.transpose();
-        r.log.arm_q_target.row(tick) = world.arm_reference().target().transpose();
-      }
-      r.log.phase(tick) = static_cast<int>(controller.phase());
-    }
-
-    // Referee.
-    if (n_arm > 0) {
-      const Eigen::VectorXd qd_arm = world.arm_qd();
-      for (int k = 0; k < n_arm; ++k) {
-        r.arm_limit_excess = std::max({r.arm_limit_excess, arm_limits(k, 0) - arm_now(k), arm_now(k) - arm_limits(k, 1)});
-        r.arm_speed_ratio = std::max(r.arm_speed_ratio, std::abs(qd_arm(k)) / arm_speed(k));
-      }
-    }
-    if (controller.events().out_of_reach) {
-      r.outcome = "out_of_reach";
-      decided = true;
-    }
-    if (ball.x() <= sc.control.x2) crossed_line2 = true;
-    if (std::isnan(r.lateral_deviation) && ball.x() <= sc.control.x2) {
-      // Where the free flight would cross line 3 sideways, from line 2 (the
-      // hand cannot have touched the ball yet there).
-      const Eigen::Vector3d v = world.ball_velocity();
-      r.lateral_deviation = v.x() < 0 ? ball.y() + v.y() * (ball.x() - sc.planner.x_c) / -v.x() : ball.y();
-    }
-    const auto contacts = world.contacts();
-    std::set<int> fingers;
-    bool hand_touch = false, table_touch = false;
-    for (const auto& c : contacts) {
-      if (c.link >= 0) hand_touch = true;
-      if (c.finger >= 0) fingers.insert(c.finger);
-      if (c.body == "table") table_touch = true;
-    }
-    if (!contact && hand_touch) {
-      contact = true;
-      r.t_contact = t;
-      p_contact = ball;
-      t_judge = t + sc.control.hold_time;
-    }
-    // Was the hand ready when the ball arrived (first contact or line 3,
-    // whichever came first)? Ready: past line 2, every joint within 0.1 rad
-    // of the range between the pre-shape and theta_goal.
-    if (!readiness_checked && (contact || ball.x() <= sc.planner.x_c)) {
-      readiness_checked = true;
-      late_on_arrival = controller.phase() < Phase::Catching;
-      if (!late_on_arrival) {
-        const Eigen::VectorXd& a = controller.preshape();
-        const Eigen::VectorXd& b = plan.candidates[controller.events().candidate].q_goal;
-        const Eigen::VectorXd& q = q_now;
-        for (Eigen::Index j = 0; j < q.size(); ++j)
-          late_on_arrival |= q(j) < std::min(a(j), b(j)) - 0.1 || q(j) > std::max(a(j), b(j)) + 0.1;
-      }
-    }
-    if (fingers.size() >= 2) between_fingers = true;
-    if (contact) {
-      if (table_touch || ball.z() < p_contact.z() - 0.1) {
-        r.outcome = "dropped";
-        decided = true;
-      } else if ((ball - p_contact).norm() > 0.1) {
-        r.outcome = between_fingers ? "bounced_off" : "missed";  // a glancing touch of one finger is a miss
-        decided = true;
-      } else if (t >= t_judge) {
-        const bool thumb = fingers.count(0) > 0;
-        r.fingers_holding.assign(fingers.begin(), fingers.end());
-        r.catch_point = ball;
-        if (thumb && fingers.size() >= 2) {
-          r.outcome = "caught";
-          r.sigma_achieved = achieved_sigma(world.hand(), q_now, ball, contacts);
-        } else {
-          r.outcome = fingers.empty() ? "bounced_off" : "dropped";
-          r.detail = "not held by two fingers with the thumb at t_contact + hold_time";
-        }
-        decided = true;
-      }
-    }
+    timed(timing, r.times.physics, [&] { step(s); });
+    sense(s, timing, r.times);
+    timed(timing, r.times.control, [&] {
+      estimate(s);
+      act(s);
+    });
+    if (opt.log) record(s, tick, r.log);
+    decided = judge(s);
   }
-  const ControllerEvents& e = controller.events();
-  r.reach_error = e.reach_error;
-  if (e.out_of_reach) {
-    r.detail = "the predicted crossing is " + std::to_string(e.reach_error * 1000) +
-               " mm from the nearest grasp within the arm's limits";
-  } else if (r.outcome != "caught") {
-    if (std::isnan(e.t_line2) && crossed_line2) {
-      r.outcome = "lost_track";
-      r.detail = std::isnan(e.z1) ? "no measurement at line 1" : "no measurement at line 2";
-    } else if (contact && late_on_arrival) {
-      r.outcome = "late";
-      r.detail = "first contact before the pre-shape was formed";
-    } else if (!contact || !between_fingers) {
-      if (r.outcome != "dropped") r.outcome = "missed";
-    }
-  }
-  r.t_line1 = e.t_line1;
-  r.t_line2 = e.t_line2;
-  r.t_close = e.t_close;
-  r.t_arrival = e.t_arrival;
-  r.z1 = e.z1;
-  r.z2 = e.z2;
-  r.candidate = e.candidate;
-  r.candidate_line1 = e.candidate_line1;
-  if (r.candidate >= 0) r.sigma_planned = plan.candidates[r.candidate].sigma;
-  r.duration = tick * dt;
-  if (opt.log) r.log.resize(tick, hand.n_joints(), n_arm);  // trim to the ticks run
+  conclude(s, r);
+  r.duration = tick * sc.world.dt;
+  if (opt.log) r.log.resize(tick, hand.n_joints(), s.n_arm);  // trim to the ticks run
   return r;
 }
 

@@ -34,4 +34,14 @@ void tolerance(double rtol, const char* name) {
                                 std::to_string(rtol));
 }
 
+void positive(double x, const char* name) {
+  if (!(std::isfinite(x) && x > 0))
+    throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " + std::to_string(x));
+}
+
+void nonnegative(double x, const char* name) {
+  if (!(std::isfinite(x) && x >= 0))
+    throw std::invalid_argument(std::string(name) + " must be finite and >= 0, got " + std::to_string(x));
+}
+
 }  // namespace ndacatch::check

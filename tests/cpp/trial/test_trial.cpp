@@ -51,7 +51,10 @@ TEST(Scenario, BadFilesAreClearErrors) {
   EXPECT_NE(message("[lines]\nx1 = 0.1\nx2 = 0.2").find("x1 > x2 > x3"), std::string::npos);
   EXPECT_NE(message("[camera]\nrate_hz = 500").find("one rate"), std::string::npos);
   EXPECT_NE(message("[release]\nposition = [1, 2]").find("array of 3"), std::string::npos);
-  EXPECT_NE(message("mode = 'magic'").find("mode"), std::string::npos);
+  EXPECT_EQ(message("mode = 'magic'"), "scenario: mode: must be \"paper\", \"predictive\" or \"arm\", got \"magic\"");
+  EXPECT_EQ(message("mode = 3"), "scenario: mode: must be a string");
+  EXPECT_NE(message("mode = 'magic'\ncolour = 3").find("colour: unknown key"), std::string::npos);  // keys first
+  EXPECT_EQ(load_scenario_string("mode = 'arm'").mode, Mode::Arm);
   EXPECT_NE(message("[ball\nmass = 1").find("<string>:1"), std::string::npos);
   // 2^32 + 256 wrapped to a valid 256 when narrowed to int.
   EXPECT_NE(message("[camera]\nwidth = 4294967552").find("camera.width: integer out of range"), std::string::npos)
@@ -104,7 +107,7 @@ TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
 
 TEST(Trial, DefaultScenarioIsCaughtWithThePlannedGrasp) {
   const TrialResult r = run_trial(paper(), nda(), plan(), 1);
-  EXPECT_EQ(r.outcome, "caught") << r.detail;
+  EXPECT_EQ(r.outcome, Outcome::Caught) << r.detail;
   EXPECT_GE(r.candidate, 0);
   EXPECT_NEAR(r.sigma_achieved / r.sigma_planned, 1.0, 0.2);
   const TrialResult again = run_trial(paper(), nda(), plan(), 1);
@@ -132,15 +135,15 @@ TEST(Trial, PhaseChangesFollowTheMeasuredCrossings) {
 TEST(Trial, ConstructedFailuresAreClassified) {
   Scenario s = paper();
   s.world.release.velocity.y() = 0.06 / 0.45;  // about 60 mm out of the plane at the hand
-  EXPECT_EQ(run_trial(s, nda(), plan(), 3).outcome, "missed");
+  EXPECT_EQ(run_trial(s, nda(), plan(), 3).outcome, Outcome::Missed);
   s = paper();
   s.control.latency_ticks = 100;  // every command reaches the joints 0.1 s late: still at standby on arrival
-  EXPECT_EQ(run_trial(s, nda(), plan(), 4).outcome, "late");
+  EXPECT_EQ(run_trial(s, nda(), plan(), 4).outcome, Outcome::Late);
   s = paper();
   Occluder wall;  // an obstacle between the camera and the flight from x = 0.12 to 0.4 m
   wall.center = Eigen::Vector3d(0.26, -0.3, -0.1);
   wall.size = Eigen::Vector3d(0.28, 0.01, 0.5);
   s.camera.occluders.push_back(wall);
   const TrialResult lost = run_trial(s, nda(), plan(), 5);
-  EXPECT_EQ(lost.outcome, "lost_track") << lost.detail;
+  EXPECT_EQ(lost.outcome, Outcome::LostTrack) << lost.detail;
 }

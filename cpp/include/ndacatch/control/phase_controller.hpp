@@ -22,7 +22,7 @@
 // there, when the prediction says the ball has crossed the line (a camera may
 // lose it near the hand or far off the plane).
 //
-// Arm mode (predictive with the hand on an arm, issue 7): the plan's grasp
+// Arm mode (predictive with the hand on an arm): the plan's grasp
 // with the largest sigma on the y_c row is the AHO choice; from the first
 // valid prediction on (already in standby) the arm's y and z stages carry
 // that candidate's catching point to the predicted crossing, within their
@@ -39,6 +39,7 @@
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
 #include "ndacatch/control/control_settings.hpp"
+#include "ndacatch/control/mode.hpp"
 
 namespace ndacatch {
 
@@ -70,10 +71,9 @@ struct ControllerEvents {
 
 class PhaseController {
  public:
-  // arm: arm mode (implies predictive); the hand must have prismatic arm
-  // joints along world y and z at home.
+  // Arm mode needs a hand with prismatic arm joints along world y and z at home.
   PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
-                  bool predictive = false, bool arm = false);
+                  Mode mode = Mode::Paper);
 
   // One tick: the newest measurement in, the joint targets out.
   const Eigen::VectorXd& update(const BallObservation& m);
@@ -98,7 +98,9 @@ class PhaseController {
   const CatchPlan& plan_;
   const HandModel& hand_;
   ControlSettings s_;
-  bool predictive_ = false, arm_ = false;
+  Mode mode_ = Mode::Paper;
+  bool predictive() const { return predicts(mode_); }
+  bool with_arm() const { return mode_ == Mode::Arm; }
   int arm_y_ = -1, arm_z_ = -1;            // arm joints moving the palm along world y and z
   Eigen::Vector2d arm_sign_ = Eigen::Vector2d::Ones();
   int aho_candidate_ = -1;                 // arm mode: the grasp the arm carries to the ball

@@ -173,19 +173,45 @@ class BallEstimator {
     double tau_bounce = NAN;  // the first impact
   };
 
+  // What one flight of the model asks for.
+  struct FlightQuery {
+    enum class Stop { Time, Plane };
+    Stop stop = Stop::Time;    // Time: after `duration`; Plane: at x = x_plane, within `duration`
+    double duration = 0.0;     // s; < 0 flies back along the arc, without the table (Stop::Time only)
+    double x_plane = NAN;      // m, for Stop::Plane
+    bool table = true;         // bounce off the table
+    bool drag = true;          // the options' drag; false: the drag-free model (as the Jacobians use)
+    double restitution = NAN;  // the table's; NaN: the options'
+  };
+  // The running state of a flight.
+  struct Motion {
+    Eigen::Vector3d p, v, w;  // position, velocity, spin
+    bool spin_known = false;
+    bool rolling = false;     // came to rest on the table: it rolls on at constant velocity
+  };
+
   const Arc* active() const { return fit_.valid ? &fit_ : prior_.valid ? &prior_ : nullptr; }
-  // Fly from state x (spin as `arc` says) at absolute time t0: for tau_end
-  // seconds (stop = Time; tau_end < 0 flies back, without the table), or
-  // until x = x_plane within tau_end seconds (stop = Plane).
-  enum class Stop { Time, Plane };
-  Flight fly(const Vec6& x, const Arc& arc, double t0, Stop stop, double tau_end, double x_plane, bool table,
-             bool drag, double restitution) const;
+  // Fly from the arc's state (its time and spin), or from state x with the arc's time and spin.
+  Flight fly(const Arc& arc, const FlightQuery& q) const { return fly(arc.x, arc, q); }
+  Flight fly(const Vec6& x, const Arc& arc, const FlightQuery& q) const;
+  // The impact at the table's height, at time t (tau_left before the flight's end): false
+  // when the flight ends before the simulator would resolve it.
+  bool impact(Motion& s, const TableSurface& surface, double t, double tau_left, double& tau) const;
   // d out / d [x; restitution] of a drag-free flight, by central differences.
   template <int R, class F>
   Eigen::Matrix<double, R, 7> jacobian(const Vec6& x, F&& f) const;
   // The covariance of the state tau after arc.t (arc.P and restitution_std, linearised).
   Mat6 flight_covariance(const Arc& arc, double tau, bool table) const;
 
+  // Weighted sums of the window's points i0..m-1 about t_ref, gravity (and
+  // drag offsets) removed: per axis the normal equations of a line fit.
+  struct Sums {
+    double S0 = 0, S1 = 0, S2 = 0, Q0 = 0, Q1 = 0, Q2 = 0;  // Q: of squared weights (forgetting)
+    Eigen::Vector3d Sy = Eigen::Vector3d::Zero(), Sty = Eigen::Vector3d::Zero(), Syy = Eigen::Vector3d::Zero();
+  };
+  Sums sums(std::size_t i0, std::size_t m, double t_ref, bool offsets) const;
+  // The prior carried to t_ref: its mean, covariance and information; false if it is singular.
+  bool prior_at(double t_ref, Vec6& mu, Mat6& P, Mat6& Pinv) const;
   // The window's points with t_min < t <= t_max, and the prior if use_prior.
   bool fit(Arc& out, double t_min, double t_max, bool use_prior);
   void drag_offsets(const Vec6& x, double t_ref, std::size_t i0, std::size_t m);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ndacatch/control/control_settings.hpp"
+#include "ndacatch/control/mode.hpp"
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/sim/world.hpp"
 
@@ -52,10 +53,7 @@ struct Perturbations {
 
 struct Scenario {
   std::string name = "paper";
-  // "paper": the seed's strategy (one camera, the plane y = 0); "predictive":
-  // stereo, a ballistic estimator and lateral candidates; "arm": predictive
-  // with the hand on an arm that carries it to the predicted crossing.
-  std::string mode = "paper";
+  Mode mode = Mode::Paper;
   std::string hand_urdf;        // empty: the built-in NDA Hand
   std::string arm_urdf;         // arm mode; empty: the built-in catching stage (nda_arm.urdf)
   WorldOptions world;

@@ -2,27 +2,7 @@
 // estimate -> controller -> joint targets -> world, and a referee that reads
 // the true state to name the outcome.
 //
-// Outcomes (judged on the true state; the controller never sees it):
-// - caught: at t_contact + hold_time the ball touches at least two fingers,
-//   the thumb among them, and it has not touched the table since t_contact;
-// - dropped: after touching the hand the ball touched the table (or fell
-//   10 cm below its height at first contact) before that;
-// - bounced_off: the ball was between two fingers (touching both) at some
-//   time, then got 0.1 m away from its position at first contact (and did
-//   not fall onto the table first);
-// - late: when the ball arrived (its first contact with the hand or its
-//   crossing of line 3, whichever came first) the hand was not yet on its
-//   planned motion (the controller still before line 2, or a joint more than
-//   0.1 rad outside the range between the pre-shape and theta_goal), and the
-//   ball was not caught;
-// - lost_track: the tracker lost the ball before the controller could take
-//   its line-2 decision while the ball did cross line 2, and it was not
-//   caught;
-// - missed: the ball never was between two fingers: it flew past, or only
-//   glanced off one finger or the palm and flew on;
-// - out_of_reach (arm mode): at its line-2 decision the controller found the
-//   predicted crossing farther than control.reach_tolerance from every grasp
-//   the hand can reach from within the arm's limits; the trial ends there.
+// See referee.hpp for how each outcome is judged.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,6 +13,8 @@
 #include "ndacatch/estimation/ball_estimator.hpp"
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
+#include "ndacatch/trial/outcome.hpp"
+#include "ndacatch/trial/perturbations.hpp"
 #include "ndacatch/trial/scenario.hpp"
 
 namespace ndacatch {
@@ -54,24 +36,8 @@ struct StageTimes {  // per tick, microseconds
   std::vector<double> physics, render, track, control;
 };
 
-// What one trial drew from its seed (scenario perturbations); the nominal
-// throw when every spread is 0.
-struct TrialDraw {
-  double lateral_velocity = 0.0;                             // m/s along y at the bounce
-  Eigen::Vector3d release_offset = Eigen::Vector3d::Zero();  // m
-  double speed_scale = 1.0;
-  Eigen::Vector3d spin_offset = Eigen::Vector3d::Zero();     // rad/s
-  double restitution = NAN, friction = NAN;                  // of the ball
-  double camera_noise_std = NAN;                             // gray levels
-  int extra_latency = 0;                                     // ticks
-};
-
-// The draw of trial `seed`: a fixed number of draws from its own stream, so a
-// spread set to 0 does not shift the others.
-TrialDraw draw_perturbations(const Scenario& scenario, std::uint64_t seed);
-
 struct TrialResult {
-  std::string outcome = "missed";
+  Outcome outcome = Outcome::Missed;
   std::string detail;
   std::uint64_t seed = 0;
   double t_line1 = NAN, t_line2 = NAN, t_contact = NAN, t_close = NAN, t_arrival = NAN;

@@ -23,4 +23,10 @@ std::string dims(const Eigen::Ref<const Eigen::MatrixXd>& a);
 // Throws unless rtol is finite and in (0, 1).
 void tolerance(double rtol, const char* name);
 
+// Throws "<name> must be finite and > 0, got <x>" unless x is.
+void positive(double x, const char* name);
+
+// Throws "<name> must be finite and >= 0, got <x>" unless x is.
+void nonnegative(double x, const char* name);
+
 }  // namespace ndacatch::check

@@ -1,0 +1,107 @@
+#include <pybind11/native_enum.h>
+#include <pybind11/stl.h>
+
+#include "convert.hpp"
+#include "ndacatch/control/mode.hpp"
+#include "ndacatch/parsers/scenario_toml.hpp"
+#include "ndacatch/trial/scenario.hpp"
+
+namespace py = pybind11;
+using namespace ndacatch;
+
+namespace {
+
+Scenario with_mode(const Scenario& s, Mode mode) {
+  Scenario c = s;
+  c.mode = mode;
+  validate(c);
+  return c;
+}
+
+// The scenario's settings as plain dicts, for reports and plots.
+void def_setting_dicts(py::class_<Scenario>& c) {
+  c.def_property_readonly("camera", [](const Scenario& s) {
+    py::dict d;
+    d["width"] = s.camera.width;
+    d["height"] = s.camera.height;
+    d["rate_hz"] = s.camera.rate_hz;
+    d["noise_std"] = s.camera.noise_std;
+    d["exposure"] = s.camera.exposure;
+    return d;
+  }, "The camera settings (width, height, rate_hz, noise_std, exposure).");
+  c.def_property_readonly("control", [](const Scenario& s) {
+    py::dict d;
+    d["rate_hz"] = s.control.rate_hz;
+    d["latency_ticks"] = s.control.latency_ticks;
+    d["preshape_open_deg"] = s.control.preshape_open_deg;
+    d["close_lead"] = s.control.close_lead;
+    d["squeeze_deg"] = s.control.squeeze_deg;
+    d["hold_time"] = s.control.hold_time;
+    d["reach_tolerance"] = s.control.reach_tolerance;
+    return d;
+  }, "The controller's settings.");
+  c.def_property_readonly("perturbations", [](const Scenario& s) {
+    const Perturbations& P = s.perturbations;
+    py::dict d;
+    d["lateral_velocity_std"] = P.lateral_velocity_std;
+    d["release_position_std"] = P.release_position_std;
+    d["release_speed_std"] = P.release_speed_std;
+    d["release_spin_std"] = P.release_spin_std;
+    d["restitution_std"] = P.restitution_std;
+    d["friction_std"] = P.friction_std;
+    d["camera_noise_std"] = P.camera_noise_std;
+    d["dropped_frames"] = P.dropped_frames;
+    d["extra_latency_max"] = P.extra_latency_max;
+    d["lateral_velocity_max"] = P.lateral_velocity_max;
+    return d;
+  }, "The per-trial random spreads.");
+}
+
+}  // namespace
+
+void init_scenario(py::module_& m) {
+  py::native_enum<Mode>(m, "Mode", "enum.Enum", "The catching strategy of a scenario; .name is its TOML/JSON string.")
+      .value("paper", Mode::Paper, "The seed's strategy: one camera, the plane y = 0.")
+      .value("predictive", Mode::Predictive, "Stereo, a ballistic estimator and lateral candidates.")
+      .value("arm", Mode::Arm, "Predictive, with the hand on an arm carried to the predicted crossing.")
+      .finalize();
+
+  py::class_<Scenario> c(m, "Scenario",
+                         "A catching scenario read from TOML (see python/ndacatch/data/scenarios/paper.toml).");
+  c.def_readonly("name", &Scenario::name, "The scenario's name.")
+      .def_readonly("mode", &Scenario::mode, "The catching strategy (an ndacatch.Mode).")
+      .def_readonly("hand_urdf", &Scenario::hand_urdf, "The hand URDF (empty: the built-in NDA Hand).")
+      .def_readonly("arm_urdf", &Scenario::arm_urdf, "Arm mode: the arm URDF (empty: the built-in catching stage).")
+      .def_readonly("duration", &Scenario::duration, "Simulated seconds per trial.")
+      .def_property_readonly("planner", &planner_options,
+                             "PlannerOptions of the catching grasps in this mode (predictive adds the lateral rows).")
+      .def_property_readonly("lines", [](const Scenario& s) {
+        return py::make_tuple(s.control.x1, s.control.x2, s.planner.x_c);
+      }, "(x1, x2, x3) in m.")
+      .def_property_readonly("ball_radius", [](const Scenario& s) { return s.world.ball.radius; }, "m.")
+      .def_property_readonly("table_top_z", [](const Scenario& s) { return s.world.table.top_z; }, "m.")
+      .def_property_readonly("release", [](const Scenario& s) {
+        return py::make_tuple(s.world.release.position, s.world.release.velocity, s.world.release.spin);
+      }, "(position, velocity, spin) of the ball at t = 0.");
+  def_setting_dicts(c);
+  c.def("with_mode", &with_mode, py::arg("mode"), "A copy in another mode (an ndacatch.Mode).")
+      .def(
+          "with_mode",
+          [](const Scenario& s, const std::string& mode) {
+            Mode parsed;
+            try {
+              parsed = mode_from_string(mode);
+            } catch (const std::invalid_argument& e) {
+              throw std::invalid_argument(std::string("scenario: ") + e.what());
+            }
+            return with_mode(s, parsed);
+          },
+          py::arg("mode"), "A copy in another mode, named as in TOML: 'paper', 'predictive' or 'arm'.")
+      .def("__repr__", [](const Scenario& s) {
+        return "Scenario('" + s.name + "', mode='" + to_string(s.mode) + "')";
+      });
+
+  m.def("_load_scenario_file", &load_scenario_file, py::arg("path"), "The Scenario of a TOML file.");
+  m.def("_load_scenario_string", &load_scenario_string, py::arg("text"), py::arg("source") = "<string>",
+        "The Scenario of TOML text (`source` names it in error messages).");
+}

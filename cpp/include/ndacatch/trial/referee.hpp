@@ -1,0 +1,92 @@
+// The referee of a catching trial: it reads the true state every tick (the
+// controller never sees it) and names the outcome.
+//
+// Outcomes:
+// - caught: at t_contact + hold_time the ball touches at least two fingers,
+//   the thumb among them, and it has not touched the table since t_contact;
+// - dropped: after touching the hand the ball touched the table (or fell
+//   10 cm below its height at first contact) before that;
+// - bounced_off: the ball was between two fingers (touching both) at some
+//   time, then got 0.1 m away from its position at first contact (and did
+//   not fall onto the table first);
+// - late: when the ball arrived (its first contact with the hand or its
+//   crossing of line 3, whichever came first) the hand was not yet on its
+//   planned motion (the controller still before line 2, or a joint more than
+//   0.1 rad outside the range between the pre-shape and theta_goal), and the
+//   ball was not caught;
+// - lost_track: the tracker lost the ball before the controller could take
+//   its line-2 decision while the ball did cross line 2, and it was not
+//   caught;
+// - missed: the ball never was between two fingers: it flew past, or only
+//   glanced off one finger or the palm and flew on;
+// - out_of_reach (arm mode): at its line-2 decision the controller found the
+//   predicted crossing farther than control.reach_tolerance from every grasp
+//   the hand can reach from within the arm's limits; the trial ends there.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ndacatch/control/phase_controller.hpp"
+#include "ndacatch/kinematics/hand_model.hpp"
+#include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/sim/world.hpp"
+#include "ndacatch/trial/outcome.hpp"
+#include "ndacatch/trial/scenario.hpp"
+
+namespace ndacatch {
+
+// The true state of one tick, as the world has it after its step.
+struct TrueState {
+  double t = 0.0;
+  Eigen::Vector3d ball = Eigen::Vector3d::Zero(), ball_velocity = Eigen::Vector3d::Zero();
+  Eigen::VectorXd q, arm_q, arm_qd;    // the hand's joints; the arm's (empty for a hand alone)
+  std::vector<WorldContact> contacts;  // of the ball
+  const HandModel* hand = nullptr;     // the world's hand (its arm where the world has it)
+};
+
+// What the referee found, beyond the outcome.
+struct Verdict {
+  Outcome outcome = Outcome::Missed;
+  std::string detail;
+  double t_contact = NAN;                       // first contact with the hand (s)
+  Eigen::Vector3d catch_point = Eigen::Vector3d::Constant(NAN);
+  std::vector<int> fingers_holding;             // at the judging time
+  double sigma_achieved = NAN;                  // caught: sigma of the grasp the hand holds
+  double lateral_deviation = NAN;  // true y where the free flight crosses line 3 (m), taken at line 2
+  // Arm: largest excess beyond a position limit (m or rad), largest |velocity| / velocity limit.
+  double arm_limit_excess = 0.0, arm_speed_ratio = 0.0;
+};
+
+class Referee {
+ public:
+  Referee(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan);
+
+  // One tick; true once the outcome is decided (the trial may end).
+  bool observe(const TrueState& s, const PhaseController& controller);
+  // The outcome when the trial has ended, given what the controller did.
+  Outcome judge(const ControllerEvents& events);
+
+  const Verdict& verdict() const { return v_; }
+
+ private:
+  void measure_arm(const TrueState& s);
+  void measure_flight(const TrueState& s);
+  void check_readiness(const TrueState& s, const PhaseController& controller);
+  bool judge_contact(const TrueState& s, const std::set<int>& fingers, bool table_touch);
+
+  const CatchPlan& plan_;
+  double x2_, x3_, hold_time_;
+  Eigen::MatrixX2d arm_limits_;
+  Eigen::VectorXd arm_speed_;
+  Verdict v_;
+  bool contact_ = false, crossed_line2_ = false, between_fingers_ = false;
+  bool readiness_checked_ = false, late_on_arrival_ = false;
+  Eigen::Vector3d p_contact_ = Eigen::Vector3d::Zero();
+  double t_judge_ = INFINITY;
+};
+
+}  // namespace ndacatch

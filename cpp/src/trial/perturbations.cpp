@@ -1,0 +1,41 @@
+#include "ndacatch/trial/perturbations.hpp"
+
+#include <algorithm>
+#include <random>
+
+namespace ndacatch {
+
+TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0x70657274u};
+  std::mt19937_64 rng(seq);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const Perturbations& P = sc.perturbations;
+  TrialDraw d;
+  d.lateral_velocity = P.lateral_velocity_std * N(rng);
+  for (int k = 0; k < 3; ++k) d.release_offset(k) = P.release_position_std * N(rng);
+  d.speed_scale = 1.0 + P.release_speed_std * N(rng);
+  for (int k = 0; k < 3; ++k) d.spin_offset(k) = P.release_spin_std * N(rng);
+  d.restitution = std::clamp(sc.world.ball.restitution + P.restitution_std * N(rng), 0.0, 1.0);
+  d.friction = std::max(0.0, sc.world.ball.friction + P.friction_std * N(rng));
+  d.camera_noise_std = std::clamp(sc.camera.noise_std + P.camera_noise_std * N(rng), 0.0, 36.0);
+  d.extra_latency = static_cast<int>(rng() % static_cast<std::uint64_t>(P.extra_latency_max + 1));
+  // Drawn after the others, so that it does not shift their values.
+  d.lateral_velocity += P.lateral_velocity_max * std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+  return d;
+}
+
+WorldOptions perturbed_world(const Scenario& sc, const TrialDraw& draw, const Eigen::VectorXd& q_initial) {
+  WorldOptions wo = sc.world;
+  wo.q_initial = q_initial;
+  wo.release.position += draw.release_offset;
+  wo.release.velocity *= draw.speed_scale;
+  wo.release.spin = wo.release.spin * draw.speed_scale + draw.spin_offset;  // a chute's rolling spin scales too
+  wo.ball.restitution = draw.restitution;
+  wo.ball.friction = draw.friction;
+  wo.bounce_lateral_velocity = draw.lateral_velocity;
+  if (wo.release.position.z() < wo.table.top_z + wo.ball.radius)
+    wo.release.position.z() = wo.table.top_z + wo.ball.radius;
+  return wo;
+}
+
+}  // namespace ndacatch

@@ -1,0 +1,150 @@
+#include "ndacatch/trial/referee.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "ndacatch/grasp/grasp_matrix.hpp"
+#include "ndacatch/grasp/manipulability.hpp"
+
+namespace ndacatch {
+namespace {
+
+// sigma of the grasp the hand actually holds: one hard-finger contact per
+// touching finger (the mean of its contact points), G about the ball's centre.
+double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
+                      const std::vector<WorldContact>& contacts) {
+  std::vector<FingerContact> fc;
+  for (int f = 0; f < hand.n_fingers(); ++f) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+    int k = 0;
+    for (const auto& c : contacts)
+      if (c.finger == f) {
+        p += c.point;
+        n += c.normal;
+        ++k;
+      }
+    if (k == 0 || n.norm() < 1e-9) continue;
+    fc.push_back({f, p / k, n.normalized(), ContactModel::HardFinger});
+  }
+  if (fc.empty()) return NAN;
+  Eigen::MatrixXd P(fc.size(), 3), N(fc.size(), 3);
+  for (std::size_t i = 0; i < fc.size(); ++i) {
+    P.row(i) = fc[i].point.transpose();
+    N.row(i) = fc[i].normal.transpose();
+  }
+  try {
+    const Eigen::MatrixXd G = grasp_matrix(P, N, std::vector<ContactModel>(fc.size(), ContactModel::HardFinger), center);
+    return manipulability(G, hand.hand_jacobian(q, fc)).sigma;
+  } catch (const std::invalid_argument&) {
+    return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
+  }
+}
+
+}  // namespace
+
+Referee::Referee(const Scenario& sc, const HandModel& hand, const CatchPlan& plan)
+    : plan_(plan), x2_(sc.control.x2), x3_(sc.planner.x_c), hold_time_(sc.control.hold_time),
+      arm_limits_(hand.arm_joint_limits()), arm_speed_(hand.arm_velocity_limits()) {}
+
+bool Referee::observe(const TrueState& s, const PhaseController& controller) {
+  bool decided = false;
+  measure_arm(s);
+  if (controller.events().out_of_reach) {
+    v_.outcome = Outcome::OutOfReach;
+    decided = true;
+  }
+  measure_flight(s);
+  std::set<int> fingers;
+  bool hand_touch = false, table_touch = false;
+  for (const auto& c : s.contacts) {
+    if (c.link >= 0) hand_touch = true;
+    if (c.finger >= 0) fingers.insert(c.finger);
+    if (c.body == "table") table_touch = true;
+  }
+  if (!contact_ && hand_touch) {
+    contact_ = true;
+    v_.t_contact = s.t;
+    p_contact_ = s.ball;
+    t_judge_ = s.t + hold_time_;
+  }
+  check_readiness(s, controller);
+  if (fingers.size() >= 2) between_fingers_ = true;
+  if (contact_ && judge_contact(s, fingers, table_touch)) decided = true;
+  return decided;
+}
+
+void Referee::measure_arm(const TrueState& s) {
+  for (Eigen::Index k = 0; k < s.arm_q.size(); ++k) {
+    v_.arm_limit_excess = std::max({v_.arm_limit_excess, arm_limits_(k, 0) - s.arm_q(k), s.arm_q(k) - arm_limits_(k, 1)});
+    v_.arm_speed_ratio = std::max(v_.arm_speed_ratio, std::abs(s.arm_qd(k)) / arm_speed_(k));
+  }
+}
+
+void Referee::measure_flight(const TrueState& s) {
+  if (!(s.ball.x() <= x2_)) return;
+  crossed_line2_ = true;
+  if (std::isnan(v_.lateral_deviation)) {
+    // Where the free flight would cross line 3 sideways, from line 2 (the
+    // hand cannot have touched the ball yet there).
+    const Eigen::Vector3d& v = s.ball_velocity;
+    v_.lateral_deviation = v.x() < 0 ? s.ball.y() + v.y() * (s.ball.x() - x3_) / -v.x() : s.ball.y();
+  }
+}
+
+// Was the hand ready when the ball arrived (first contact or line 3,
+// whichever came first)? Ready: past line 2, every joint within 0.1 rad of
+// the range between the pre-shape and theta_goal.
+void Referee::check_readiness(const TrueState& s, const PhaseController& controller) {
+  if (readiness_checked_ || !(contact_ || s.ball.x() <= x3_)) return;
+  readiness_checked_ = true;
+  late_on_arrival_ = controller.phase() < Phase::Catching;
+  if (late_on_arrival_) return;
+  const Eigen::VectorXd& a = controller.preshape();
+  const Eigen::VectorXd& b = plan_.candidates[controller.events().candidate].q_goal;
+  for (Eigen::Index j = 0; j < s.q.size(); ++j)
+    late_on_arrival_ |= s.q(j) < std::min(a(j), b(j)) - 0.1 || s.q(j) > std::max(a(j), b(j)) + 0.1;
+}
+
+// After the first contact: dropped, gone (bounced off or missed), or, at the
+// judging time, held or not.
+bool Referee::judge_contact(const TrueState& s, const std::set<int>& fingers, bool table_touch) {
+  if (table_touch || s.ball.z() < p_contact_.z() - 0.1) {
+    v_.outcome = Outcome::Dropped;
+    return true;
+  }
+  if ((s.ball - p_contact_).norm() > 0.1) {
+    v_.outcome = between_fingers_ ? Outcome::BouncedOff : Outcome::Missed;  // a glancing touch of one finger is a miss
+    return true;
+  }
+  if (!(s.t >= t_judge_)) return false;
+  v_.fingers_holding.assign(fingers.begin(), fingers.end());
+  v_.catch_point = s.ball;
+  if (fingers.count(0) > 0 && fingers.size() >= 2) {
+    v_.outcome = Outcome::Caught;
+    v_.sigma_achieved = achieved_sigma(*s.hand, s.q, s.ball, s.contacts);
+  } else {
+    v_.outcome = fingers.empty() ? Outcome::BouncedOff : Outcome::Dropped;
+    v_.detail = "not held by two fingers with the thumb at t_contact + hold_time";
+  }
+  return true;
+}
+
+Outcome Referee::judge(const ControllerEvents& e) {
+  if (e.out_of_reach) {
+    v_.detail = "the predicted crossing is " + std::to_string(e.reach_error * 1000) +
+                " mm from the nearest grasp within the arm's limits";
+  } else if (v_.outcome != Outcome::Caught) {
+    if (std::isnan(e.t_line2) && crossed_line2_) {
+      v_.outcome = Outcome::LostTrack;
+      v_.detail = std::isnan(e.z1) ? "no measurement at line 1" : "no measurement at line 2";
+    } else if (contact_ && late_on_arrival_) {
+      v_.outcome = Outcome::Late;
+      v_.detail = "first contact before the pre-shape was formed";
+    } else if ((!contact_ || !between_fingers_) && v_.outcome != Outcome::Dropped) {
+      v_.outcome = Outcome::Missed;
+    }
+  }
+  return v_.outcome;
+}
+
+}  // namespace ndacatch
