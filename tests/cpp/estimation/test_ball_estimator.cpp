@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "ndacatch/estimation/ball_estimator.hpp"
@@ -538,6 +539,24 @@ TEST(BallEstimator, BadInputAndNotReady) {
   o = {};
   o.table.restitution = 1.5;
   EXPECT_THROW(BallEstimator{o}, std::invalid_argument);
+  // The messages name the option and the value.
+  auto message = [](const BallEstimatorOptions& bad) {
+    try {
+      BallEstimator{bad};
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  o = {};
+  o.gravity = -9.81;
+  EXPECT_EQ(message(o), "options.gravity must be finite and > 0, got -9.810000");
+  o = {};
+  o.drag = NAN;
+  EXPECT_EQ(message(o).rfind("options.drag must be finite and >= 0", 0), 0u) << message(o);
+  o = {};
+  o.measurement_std = Vector3d(1e-3, 0, 1e-3);
+  EXPECT_EQ(message(o).rfind("options.measurement_std must be finite and > 0", 0), 0u) << message(o);
 }
 
 TEST(BallEstimator, ExponentialForgetting) {

@@ -56,15 +56,15 @@ TEST(Scenario, BadFilesAreClearErrors) {
   EXPECT_NE(message("mode = 'magic'\ncolour = 3").find("colour: unknown key"), std::string::npos);  // keys first
   EXPECT_EQ(load_scenario_string("mode = 'arm'").mode, Mode::Arm);
   EXPECT_NE(message("[ball\nmass = 1").find("<string>:1"), std::string::npos);
-  // 2^32 + 256 wrapped to a valid 256 when narrowed to int.
+  // 2^32 + 256 would wrap to a valid 256 if narrowed to int unchecked.
   EXPECT_NE(message("[camera]\nwidth = 4294967552").find("camera.width: integer out of range"), std::string::npos)
       << message("[camera]\nwidth = 4294967552");
-  // A tiny z step overflowed the int cast of the candidate count (UB: zero candidates); a tiny
-  // y step looped for ever.
+  // A tiny z step would overflow the int cast of the candidate count (UB: zero candidates); a
+  // tiny y step would loop for ever.
   EXPECT_NE(message("[planner]\nz_step = 1e-300").find("more than 1000 candidates"), std::string::npos);
   EXPECT_NE(message("[planner]\ny_min = 0.0\ny_max = 1.0\ny_step = 1e-300").find("more than 50 lateral rows"),
             std::string::npos);
-  // Loaded before, then rejected by the world at the first trial without the key's name.
+  // Rejected at load, naming the key (the world would reject it at the first trial, without it).
   EXPECT_NE(message("[ball]\nrolling_friction = -1.0").find("ball.rolling_friction"), std::string::npos);
   EXPECT_THROW(load_scenario_file("/nonexistent.toml"), std::invalid_argument);
 }

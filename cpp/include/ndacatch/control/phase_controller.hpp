@@ -79,6 +79,7 @@ class PhaseController {
   const Eigen::VectorXd& update(const BallObservation& m);
   void reset();
 
+  Mode mode() const { return mode_; }
   Phase phase() const { return phase_; }
   const ControllerEvents& events() const { return events_; }
   const Eigen::VectorXd& targets() const { return targets_; }
@@ -87,6 +88,8 @@ class PhaseController {
   const Eigen::VectorXd& preshape() const { return preshape_; }
 
  private:
+  bool predictive() const { return predicts(mode_); }
+  bool with_arm() const { return mode_ == Mode::Arm; }
   int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
   bool predicted_past(const BallObservation& m, double line) const;  // the prediction says: crossed it
@@ -99,8 +102,6 @@ class PhaseController {
   const HandModel& hand_;
   ControlSettings s_;
   Mode mode_ = Mode::Paper;
-  bool predictive() const { return predicts(mode_); }
-  bool with_arm() const { return mode_ == Mode::Arm; }
   int arm_y_ = -1, arm_z_ = -1;            // arm joints moving the palm along world y and z
   Eigen::Vector2d arm_sign_ = Eigen::Vector2d::Ones();
   int aho_candidate_ = -1;                 // arm mode: the grasp the arm carries to the ball
