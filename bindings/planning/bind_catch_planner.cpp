@@ -8,46 +8,53 @@ using namespace ndacatch;
 
 void init_catch_planner(py::module_& m) {
   py::class_<PlannerOptions>(m, "PlannerOptions", "Options of plan_catch_grasps (see ndacatch.planning).")
-      .def(py::init<>())
-      .def_readwrite("ball_radius", &PlannerOptions::ball_radius)
-      .def_readwrite("x_c", &PlannerOptions::x_c)
-      .def_readwrite("y_c", &PlannerOptions::y_c)
-      .def_readwrite("z_c", &PlannerOptions::z_c)
-      .def_readwrite("y_extra", &PlannerOptions::y_extra)
-      .def_readwrite("primary_angles_deg", &PlannerOptions::primary_angles_deg)
-      .def_readwrite("offset_limit_deg", &PlannerOptions::offset_limit_deg)
-      .def_readwrite("model", &PlannerOptions::model)
-      .def_readwrite("min_clearance", &PlannerOptions::min_clearance)
-      .def_readwrite("standby_open_deg", &PlannerOptions::standby_open_deg)
-      .def_readwrite("ball_speed_x", &PlannerOptions::ball_speed_x)
-      .def_readwrite("x2", &PlannerOptions::x2)
-      .def_readwrite("max_evaluations", &PlannerOptions::max_evaluations);
+      .def(py::init<>(), "The defaults of the seed's set-up.")
+      .def_readwrite("ball_radius", &PlannerOptions::ball_radius, "m.")
+      .def_readwrite("x_c", &PlannerOptions::x_c, "Line 3 (m).")
+      .def_readwrite("y_c", &PlannerOptions::y_c, "The vertical plane of the flight (m).")
+      .def_readwrite("z_c", &PlannerOptions::z_c, "Catching heights (m); empty: -0.020 ... 0.020 every 2 mm.")
+      .def_readwrite("y_extra", &PlannerOptions::y_extra, "Lateral rows beyond y_c (m), for the predictive modes.")
+      .def_readwrite("primary_angles_deg", &PlannerOptions::primary_angles_deg,
+                     "Each finger's primary contact angle on the ring, from +y toward +z.")
+      .def_readwrite("offset_limit_deg", &PlannerOptions::offset_limit_deg, "Bound on the contact offsets |u|, |v|.")
+      .def_readwrite("model", &PlannerOptions::model, "The contact model.")
+      .def_readwrite("min_clearance", &PlannerOptions::min_clearance,
+                     "Required gap between bodies not meant to touch (m).")
+      .def_readwrite("standby_open_deg", &PlannerOptions::standby_open_deg,
+                     "Joint 2 of every finger opened this much at standby.")
+      .def_readwrite("ball_speed_x", &PlannerOptions::ball_speed_x, "v_x of eq. (6) (m/s, toward the hand).")
+      .def_readwrite("x2", &PlannerOptions::x2, "Line 2 (m).")
+      .def_readwrite("max_evaluations", &PlannerOptions::max_evaluations,
+                     "Per COBYLA start (two starts per candidate).");
 
-  py::class_<CatchCandidate>(m, "_CatchCandidate")
-      .def_readonly("y_c", &CatchCandidate::y_c)
-      .def_readonly("z_c", &CatchCandidate::z_c)
-      .def_readonly("ball_center", &CatchCandidate::ball_center)
-      .def_readonly("feasible", &CatchCandidate::feasible)
-      .def_readonly("primary_feasible", &CatchCandidate::primary_feasible)
-      .def_readonly("reason", &CatchCandidate::reason)
-      .def_readonly("sigma_primary", &CatchCandidate::sigma_primary)
-      .def_readonly("sigma", &CatchCandidate::sigma)
-      .def_readonly("offsets_deg", &CatchCandidate::offsets_deg)
-      .def_readonly("contact_points", &CatchCandidate::contact_points)
-      .def_readonly("contact_normals", &CatchCandidate::contact_normals)
-      .def_readonly("q_goal", &CatchCandidate::q_goal)
-      .def_readonly("clearance", &CatchCandidate::clearance)
-      .def_readonly("evaluations", &CatchCandidate::evaluations);
+  py::class_<CatchCandidate>(m, "_CatchCandidate", "One catching point's grasp (see ndacatch.Candidate).")
+      .def_readonly("y_c", &CatchCandidate::y_c, "m.")
+      .def_readonly("z_c", &CatchCandidate::z_c, "m.")
+      .def_readonly("ball_center", &CatchCandidate::ball_center, "(x_c, y_c, z_c) in m.")
+      .def_readonly("feasible", &CatchCandidate::feasible,
+                    "A grasp within the bounds exists (IK, limits, no penetration).")
+      .def_readonly("primary_feasible", &CatchCandidate::primary_feasible, "The primary grasp itself is feasible.")
+      .def_readonly("reason", &CatchCandidate::reason, "Why not, when infeasible (or why the primary is not).")
+      .def_readonly("sigma_primary", &CatchCandidate::sigma_primary,
+                    "sigma at the primary grasp (NaN when infeasible).")
+      .def_readonly("sigma", &CatchCandidate::sigma, "sigma at the optimum.")
+      .def_readonly("offsets_deg", &CatchCandidate::offsets_deg, "Per contact: latitude u, longitude v.")
+      .def_readonly("contact_points", &CatchCandidate::contact_points, "3 x m, world (m).")
+      .def_readonly("contact_normals", &CatchCandidate::contact_normals, "3 x m, inward.")
+      .def_readonly("q_goal", &CatchCandidate::q_goal, "The grasp configuration (rad).")
+      .def_readonly("clearance", &CatchCandidate::clearance, "Smallest gap at the optimum (m).")
+      .def_readonly("evaluations", &CatchCandidate::evaluations, "Grasp evaluations spent.");
 
-  py::class_<CatchPlan>(m, "_CatchPlan")
-      .def_readonly("options", &CatchPlan::options)
-      .def_readonly("candidates", &CatchPlan::candidates)
-      .def_readonly("q_standby", &CatchPlan::q_standby)
-      .def_readonly("transition_times", &CatchPlan::transition_times)
-      .def_readonly("dt_max", &CatchPlan::dt_max)
-      .def_readonly("x1", &CatchPlan::x1)
-      .def_readonly("x2", &CatchPlan::x2)
-      .def_readonly("x3", &CatchPlan::x3);
+  py::class_<CatchPlan>(m, "_CatchPlan", "The C++ catching-grasp plan (see ndacatch.Plan).")
+      .def_readonly("options", &CatchPlan::options, "The options planned with.")
+      .def_readonly("candidates", &CatchPlan::candidates, "One per catching point.")
+      .def_readonly("q_standby", &CatchPlan::q_standby, "Mean of the feasible q_goal, joint 2 opened.")
+      .def_readonly("transition_times", &CatchPlan::transition_times,
+                    "Candidates x joints: |q_goal - q_standby| / velocity limit (s).")
+      .def_readonly("dt_max", &CatchPlan::dt_max, "The largest transition time (s).")
+      .def_readonly("x1", &CatchPlan::x1, "Line 1 from eq. (6) (m).")
+      .def_readonly("x2", &CatchPlan::x2, "Line 2 (m).")
+      .def_readonly("x3", &CatchPlan::x3, "Line 3 (m).");
 
   m.def("_plan_catch_grasps", &plan_catch_grasps, py::arg("hand"), py::arg("options"),
         py::call_guard<py::gil_scoped_release>(), "The C++ planner; use ndacatch.plan_catch_grasps.");

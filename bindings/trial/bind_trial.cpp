@@ -77,14 +77,18 @@ void init_trial(py::module_& m) {
                     "Largest |arm joint velocity| / its velocity limit over the trial.")
       .def_property_readonly("arm_q", [](const TrialResult& r) { return r.log.arm_q; },
                              "1 kHz log of the arm's coordinates (N, n_arm_joints).")
-      .def_property_readonly("arm_q_target", [](const TrialResult& r) { return r.log.arm_q_target; }, "1 kHz log of the arm's targets.")
+      .def_property_readonly("arm_q_target", [](const TrialResult& r) { return r.log.arm_q_target; },
+                             "1 kHz log of the arm's targets.")
       .def_property_readonly("t", [](const TrialResult& r) { return r.log.t; }, "1 kHz log: time (s).")
-      .def_property_readonly("ball_true", [](const TrialResult& r) { return r.log.ball_true; }, "1 kHz log: the ball's centre (m).")
+      .def_property_readonly("ball_true", [](const TrialResult& r) { return r.log.ball_true; },
+                             "1 kHz log: the ball's centre (m).")
       .def_property_readonly("ball_measured", [](const TrialResult& r) { return r.log.ball_measured; },
                              "The tracker's estimate on y = 0 (NaN while lost).")
-      .def_property_readonly("confidence", [](const TrialResult& r) { return r.log.confidence; }, "1 kHz log: the tracker's confidence.")
+      .def_property_readonly("confidence", [](const TrialResult& r) { return r.log.confidence; },
+                             "1 kHz log: the tracker's confidence.")
       .def_property_readonly("q", [](const TrialResult& r) { return r.log.q; }, "1 kHz log: joint angles (rad).")
-      .def_property_readonly("q_target", [](const TrialResult& r) { return r.log.q_target; }, "1 kHz log: joint targets (rad).")
+      .def_property_readonly("q_target", [](const TrialResult& r) { return r.log.q_target; },
+                             "1 kHz log: joint targets (rad).")
       .def_property_readonly("phase", [](const TrialResult& r) { return r.log.phase; },
                              "0 standby, 1 pre-shape, 2 catching, 3 holding.")
       .def_property_readonly("stage_times_us", [](const TrialResult& r) {

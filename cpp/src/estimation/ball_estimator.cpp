@@ -197,7 +197,8 @@ double fit_rms(const FitSums& S, const Vec3& var, const Vec6& theta) {
   double chi = 0.0;
   for (int a = 0; a < 3; ++a) {
     const double pa = theta[a], va = theta[3 + a];
-    const double res = S.Syy[a] - 2 * (pa * S.Sy[a] + va * S.Sty[a]) + pa * pa * S.S0 + 2 * pa * va * S.S1 + va * va * S.S2;
+    const double res =
+        S.Syy[a] - 2 * (pa * S.Sy[a] + va * S.Sty[a]) + pa * pa * S.S0 + 2 * pa * va * S.S1 + va * va * S.S2;
     chi += std::max(res, 0.0) / var[a];
   }
   return std::sqrt(chi / (3.0 * S.S0));
@@ -277,7 +278,8 @@ BallEstimator::Flight BallEstimator::fly(const Vec6& x, const Arc& arc, const Fl
   for (int piece = 0; piece < kMaxPieces && !arrived; ++piece) {
     const double left = q.duration - tau;
     double dt = 0.0;
-    const Event ev = c.k == 0 || s.rolling ? coast_exact(s.p, s.v, left, s.rolling, c, dt) : coast_rk4(s.p, s.v, left, c, dt);
+    const Event ev =
+        c.k == 0 || s.rolling ? coast_exact(s.p, s.v, left, s.rolling, c, dt) : coast_rk4(s.p, s.v, left, c, dt);
     tau += dt;
     if (ev == Event::End) {
       if (plane) return f;  // not within the horizon

@@ -33,7 +33,8 @@ double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eig
     N.row(i) = fc[i].normal.transpose();
   }
   try {
-    const Eigen::MatrixXd G = grasp_matrix(P, N, std::vector<ContactModel>(fc.size(), ContactModel::HardFinger), center);
+    const std::vector<ContactModel> models(fc.size(), ContactModel::HardFinger);
+    const Eigen::MatrixXd G = grasp_matrix(P, N, models, center);
     return manipulability(G, hand.hand_jacobian(q, fc)).sigma;
   } catch (const std::invalid_argument&) {
     return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
@@ -75,7 +76,8 @@ bool Referee::observe(const TrueState& s, const PhaseController& controller) {
 
 void Referee::measure_arm(const TrueState& s) {
   for (Eigen::Index k = 0; k < s.arm_q.size(); ++k) {
-    v_.arm_limit_excess = std::max({v_.arm_limit_excess, arm_limits_(k, 0) - s.arm_q(k), s.arm_q(k) - arm_limits_(k, 1)});
+    v_.arm_limit_excess =
+        std::max({v_.arm_limit_excess, arm_limits_(k, 0) - s.arm_q(k), s.arm_q(k) - arm_limits_(k, 1)});
     v_.arm_speed_ratio = std::max(v_.arm_speed_ratio, std::abs(s.arm_qd(k)) / arm_speed_(k));
   }
 }
