@@ -18,6 +18,7 @@ void init_camera(py::module_& m);
 void init_render(py::module_& m);
 void init_blob_tracker(py::module_& m);
 void init_triangulation(py::module_& m);
+void init_scenario(py::module_& m);
 void init_trial(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -38,5 +39,6 @@ PYBIND11_MODULE(_core, m) {
   init_render(m);
   init_blob_tracker(m);
   init_triangulation(m);
+  init_scenario(m);
   init_trial(m);
 }

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     const CatchPlan plan = plan_catch_grasps(hand, planner_options(scenario));
     const TrialResult r = run_trial(scenario, hand, plan, seed);
     std::printf("scenario %s, seed %llu: %s\n", scenario.name.c_str(), static_cast<unsigned long long>(seed),
-                r.outcome.c_str());
+                to_string(r.outcome));
     std::printf("sigma planned %.4g, achieved %.4g\n", r.sigma_planned, r.sigma_achieved);
     return 0;
   } catch (const std::exception& e) {
