@@ -69,7 +69,7 @@ if(NDACATCH_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE ndacatch_parsers)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch)
-  install(TARGETS ndacatch_bench_core ndacatch_bench_vision ndacatch_run RUNTIME DESTINATION ndacatch/bin)
+  install(TARGETS ndacatch_run RUNTIME DESTINATION ndacatch/bin)
 endif()
 
 # --- tests ----------------------------------------------------------------------

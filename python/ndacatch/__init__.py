@@ -42,10 +42,9 @@ from ndacatch._core import (
     manipulability,
     planar_grasp_matrix,
 )
-from ndacatch import examples
 from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF
-from ndacatch.planning import Candidate, Plan, plan_catch_grasps
-from ndacatch.arm_planning import ArmHandGrasp, plan_arm_hand_grasp
+from ndacatch.grasp import examples, report
+from ndacatch.planning import ArmHandGrasp, Candidate, Plan, arm_planning, plan_arm_hand_grasp, plan_catch_grasps
 from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
 
 

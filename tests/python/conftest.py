@@ -1,11 +1,17 @@
-"""Analytic grasps shared by the Python tests."""
+"""Analytic grasps shared by the Python tests; bench/ on the path for the tests of its code."""
 
 from __future__ import annotations
+
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import ndacatch as nc
+
+BENCH_DIR = Path(__file__).resolve().parents[2] / "bench"  # not installed: imported from the source tree
+sys.path.insert(0, str(BENCH_DIR))
 
 
 def cartesian_grasp(points, normals, model=nc.ContactModel.HARD_FINGER, center=(0, 0, 0),

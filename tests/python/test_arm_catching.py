@@ -1,4 +1,4 @@
-"""Issue 7: catching with the hand on the arm (mode "arm"), the arm within its limits in every
+"""Catching with the hand on the arm (mode "arm"), the arm within its limits in every
 trial, and a ball beyond the arm's reach named "out_of_reach" before the catch."""
 
 from pathlib import Path

@@ -1,4 +1,4 @@
-"""Issue 7: the NDA Hand on an arm. J_AHO built from the model, seed 001's example through the
+"""The NDA Hand on an arm. J_AHO built from the model, seed 001's example through the
 same general code path, 3D grasps whose HO system lacks a property the AHO system has, and the
 planner that chooses arm and finger coordinates together."""
 
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import ndacatch as nc
-from ndacatch.arm_planning import analyze_planned_grasp
+from ndacatch.planning import analyze_planned_grasp
 
 S = np.sqrt(0.5)
 HARD, SOFT, FRICTIONLESS = nc.ContactModel.HARD_FINGER, nc.ContactModel.SOFT_FINGER, nc.ContactModel.FRICTIONLESS
@@ -153,7 +153,7 @@ def test_cli_analyze_catch_compares_ho_and_aho():
 def test_aho_objective_finds_arm_coordinates_that_raise_the_aho_measure():
     """With soft fingers the hand's own sigma is 0 (defective); maximising the AHO measure over
     the arm's coordinates finds a configuration far better than simply centring the ball."""
-    from ndacatch.arm_planning import centering_arm_q
+    from ndacatch.planning import centering_arm_q
 
     ah = nc.ArmHand.default()
     ball = (0.07, 0.1, 0.0)

@@ -10,7 +10,10 @@ import numpy as np
 import pytest
 
 import ndacatch as nc
-from ndacatch import bench_campaign, bench_compare, bench_pybullet, cli
+import bench_campaign
+import bench_compare
+import bench_pybullet
+import run as bench_run
 from ndacatch.data import NDA_HAND_URDF
 
 
@@ -76,7 +79,7 @@ def test_sim_compare_quick(scene):
             assert r[side][k]["n"] == 30 and r[side][k]["median"] > 0
     assert r["ratio"]["total"]["median"] > 0
     md = bench_compare.to_markdown({"machine": bench_compare.machine(), "load_before": [], "load_after": [],
-                                    "sim": r}, "ndacatch bench --suite sim")
+                                    "sim": r}, "python bench/run.py --suite sim")
     assert "| **total** |" in md and "not run" not in md
 
 
@@ -88,7 +91,7 @@ def test_missing_pybullet_is_reported_not_raised(monkeypatch):
     assert r["pybullet"] == {"not_run": why} and "ratio" not in r
     assert r["ndacatch"]["total"]["n"] == 20
     md = bench_compare.to_markdown({"machine": bench_compare.machine(), "load_before": [], "load_after": [],
-                                    "sim": r}, "ndacatch bench --suite sim")
+                                    "sim": r}, "python bench/run.py --suite sim")
     assert "**not run**" in md and "ndacatch[bench]" in md
 
 
@@ -100,19 +103,19 @@ def test_campaign_scaling_and_memory_in_fresh_processes():
     assert mem["one_trial"]["self_kb"] >= mem["import_ndacatch"]["self_kb"] > 10_000
 
 
-def test_cli_bench_bad_arguments(capsys):
-    assert cli.main(["bench", "--suite", "sim", "--out", "x.txt"]) == 2
+def test_bench_run_bad_arguments(capsys):
+    assert bench_run.main(["--suite", "sim", "--out", "x.txt"]) == 2
     assert "give a .md file" in capsys.readouterr().err
-    assert cli.main(["bench", "--suite", "campaign", "--max-trials", "0"]) == 2
+    assert bench_run.main(["--suite", "campaign", "--max-trials", "0"]) == 2
     assert "--max-trials must be >= 1" in capsys.readouterr().err
 
 
-def test_cli_bench_sim_writes_markdown_and_json(tmp_path, capsys, monkeypatch):
+def test_bench_run_sim_writes_markdown_and_json(tmp_path, capsys, monkeypatch):
     monkeypatch.setitem(sys.modules, "pybullet", None)  # fast and the same with or without the extra
     out = tmp_path / "b.md"
-    assert cli.main(["bench", "--suite", "sim", "--quick", "--out", str(out)]) == 0
+    assert bench_run.main(["--suite", "sim", "--quick", "--out", str(out)]) == 0
     md = out.read_text()
-    assert md.startswith("# Benchmarks") and "`ndacatch bench --suite sim --quick --out" in md
+    assert md.startswith("# Benchmarks") and "`python bench/run.py --suite sim --quick --out" in md
     data = json.loads(out.with_suffix(".json").read_text())
     assert data["sim"]["ndacatch"]["total"]["n"] == 300 and "not_run" in data["sim"]["pybullet"]
     assert "## One simulation tick" in capsys.readouterr().out

@@ -1,5 +1,6 @@
 """Campaigns: records written as trials finish, resumption, executors, the summary."""
 
+import functools
 import json
 import os
 import signal
@@ -93,16 +94,26 @@ def test_report_and_bad_arguments(tmp_path, capsys):
         campaign.run_campaign(LATERAL, 2, 0, tmp_path / "x", mode="magic")
 
 
-def test_a_killed_worker_does_not_lose_or_repeat_a_trial(tmp_path, monkeypatch):
+def _record_or_die(marker, index, seed):
+    """The campaign's record of a trial, except that the worker running trial 4 SIGKILLs itself
+    once, simulated but not yet recorded (the marker file says that it happened)."""
+    rec = campaign.trial_record(index, seed)
+    if index == 4 and not os.path.exists(marker):
+        with open(marker, "w") as fh:
+            fh.write("killed")
+        os.kill(os.getpid(), signal.SIGKILL)
+    return rec
+
+
+def test_a_killed_worker_does_not_lose_or_repeat_a_trial(tmp_path):
     marker = tmp_path / "killed"
-    monkeypatch.setenv("NDACATCH_TEST_KILL", f"4:{marker}")
-    s = campaign.run_campaign(LATERAL, 10, 11, tmp_path / "w", workers=2, progress=False)
+    s = campaign.run_campaign(LATERAL, 10, 11, tmp_path / "w", workers=2, progress=False,
+                              record=functools.partial(_record_or_die, str(marker)))
     assert marker.exists()  # the worker running trial 4 was SIGKILLed mid-trial
     recs = campaign.read_records(tmp_path / "w")
     trials = [r["trial"] for r in recs]
     assert len(trials) == 10 and sorted(trials) == list(range(10)) and s["trials"] == 10  # each exactly once
     # and each record is the one an undisturbed run writes (the killed trial re-ran from its seed)
-    monkeypatch.delenv("NDACATCH_TEST_KILL")
     campaign.run_campaign(LATERAL, 10, 11, tmp_path / "ref", workers=1, progress=False)
     assert sorted(recs, key=lambda r: r["trial"]) == _records(tmp_path / "ref")
 

@@ -430,7 +430,7 @@ def test_plan_from_dict_and_load(data, tmp_path_factory):
          names=("cannot read a plan",))
 
 
-# ------------------------------------------------------------------ the hand on an arm (issue 7)
+# ------------------------------------------------------------------ the hand on an arm
 ARM_HAND = nc.ArmHand.default()
 QA = st.one_of(array_arg((3,), 0.1), array_arg((3,)))
 

@@ -21,7 +21,7 @@ from fuzzing import COUNTS, FUZZ, finite, fuzz_hang_guard, fuzz_report  # noqa: 
 SCENARIOS = {p.name: p.read_bytes() for p in sorted(catching.SCENARIO_DIR.glob("*.toml"))}
 URDF = nc.NDA_HAND_URDF.read_bytes()
 PAPER = nc.load_scenario()
-PAPER_KEY = catching._planner_key(PAPER)
+PAPER_KEY = catching.scenario._planner_key(PAPER)
 
 
 
@@ -70,7 +70,7 @@ def scenario_ok(s):
     finite([s.duration, s.lines, s.ball_radius, s.table_top_z, s.release, s.camera, s.control, s.perturbations])
     assert len(s.planner.z_c) >= 1
     # A valid scenario runs, when its plan is the cached one (a new plan costs 0.4 s and more).
-    if catching._planner_key(s) == PAPER_KEY and s.duration <= 2.0 and (s.hand_urdf or "") == "":
+    if catching.scenario._planner_key(s) == PAPER_KEY and s.duration <= 2.0 and (s.hand_urdf or "") == "":
         COUNTS["scenario trial run"] += 1
         r = nc.run_trial(s, 0, log=False)
         assert r.outcome in nc.OUTCOMES

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ndacatch as nc
-from ndacatch import numpy_reference as ref
+import numpy_reference as ref
 
 from conftest import cartesian_grasp, ring
 

@@ -4,7 +4,7 @@ import mmap
 
 import pytest
 
-from ndacatch import reliability
+import reliability
 
 # 300 trials after 100 of warm-up: a leak of one trial's smallest log (1200 ticks x 3 doubles,
 # ~29 KB) would show as ~29,000 bytes/trial; allocator noise measured here is below ~100.

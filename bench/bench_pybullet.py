@@ -17,7 +17,8 @@ One tick of `PybulletScene` is the equivalent of one ndacatch tick:
   from its log: the pybullet side has no controller of its own).
 
 pybullet and opencv-python-headless come with the `bench` extra
-(`pip install 'ndacatch[bench]'`); `missing()` says which is absent.
+(`pip install 'ndacatch[bench]'`); `missing()` says which is absent. Run through
+`python bench/run.py --suite sim`.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ import time
 
 import numpy as np
 
-# Gray levels of ndacatch's scene (cpp/include/ndacatch/world_scene.hpp SceneColors).
+# Gray levels of ndacatch's scene (cpp/include/ndacatch/trial/world_scene.hpp SceneColors).
 COLORS = {"ball": 235, "hand": 70, "palm": 55, "table": 45, "backdrop": 25}
 
 
@@ -83,6 +84,7 @@ class Cv2Tracker:
     """Threshold + moments in a window, contours to acquire: ndacatch's algorithm in cv2."""
 
     def __init__(self, cam: dict, ball_radius: float, threshold: float = 100.0):
+        """Track with threshold `threshold` for a ball of `ball_radius` seen by camera `cam`."""
         import cv2  # noqa: PLC0415
 
         cv2.setNumThreads(1)  # one core per trial, like ndacatch's workers
@@ -133,6 +135,7 @@ class PybulletScene:
     """The scenario's world in pybullet (DIRECT mode) with its camera and a cv2 tracker."""
 
     def __init__(self, params: dict, urdf_path, q_initial=None):
+        """Build the scene of `params` in a new DIRECT pybullet connection, the hand from `urdf_path`."""
         import pybullet as p  # noqa: PLC0415
 
         self.p = p
@@ -186,17 +189,20 @@ class PybulletScene:
         self.gains = [0.1] * len(self.joints)  # pybullet's default position gain
 
     def _box(self, half, center, rgba) -> int:
+        """A static box of half extents `half` at `center`."""
         p, c = self.p, self.cid
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=c)
         return p.createMultiBody(0, col, vis, center, physicsClientId=c)
 
     def close(self) -> None:
+        """Disconnect from pybullet."""
         self.p.disconnect(self.cid)
 
     # --- the four stages of one tick --------------------------------------------------------
 
     def physics(self) -> None:
+        """One 1 ms physics step."""
         self.p.stepSimulation(physicsClientId=self.cid)
 
     def render(self) -> np.ndarray:
@@ -207,9 +213,11 @@ class PybulletScene:
         return np.asarray(img, dtype=np.uint8).reshape(h, w, 4)
 
     def track(self, img):
+        """The tracker's ball estimate from one camera image."""
         return self.tracker.update(img)
 
     def control(self, q_target) -> None:
+        """Position control toward the joint targets, within the URDF efforts."""
         self.p.setJointMotorControlArray(self.hand, self.joints, self.p.POSITION_CONTROL,
                                          targetPositions=list(map(float, q_target)), forces=self.efforts,
                                          positionGains=self.gains, physicsClientId=self.cid)
@@ -217,13 +225,16 @@ class PybulletScene:
     # --- state ------------------------------------------------------------------------------
 
     def ball_position(self) -> np.ndarray:
+        """The ball's centre now (world, m)."""
         return np.array(self.p.getBasePositionAndOrientation(self.ball, physicsClientId=self.cid)[0])
 
     def set_ball(self, position, velocity, spin) -> None:
+        """Put the ball at a position with a velocity and spin."""
         self.p.resetBasePositionAndOrientation(self.ball, list(position), [0, 0, 0, 1], physicsClientId=self.cid)
         self.p.resetBaseVelocity(self.ball, list(velocity), list(spin), physicsClientId=self.cid)
 
     def hand_contacts(self) -> int:
+        """The number of ball-hand contact points now."""
         return len(self.p.getContactPoints(self.ball, self.hand, physicsClientId=self.cid))
 
 

@@ -13,12 +13,14 @@ import numpy as np
 
 
 def _scipy_linalg():
+    """scipy.linalg, imported on first use (a test/bench dependency only)."""
     import scipy.linalg  # noqa: PLC0415 - optional dependency
 
     return scipy.linalg
 
 
 def _rank(A: np.ndarray, rtol: float) -> int:
+    """Numerical rank: singular values above rtol times the largest."""
     if A.size == 0:
         return 0
     s = np.linalg.svd(A, compute_uv=False)
@@ -26,6 +28,7 @@ def _rank(A: np.ndarray, rtol: float) -> int:
 
 
 def _null(A: np.ndarray, rtol: float) -> np.ndarray:
+    """An orthonormal basis of the null space of A (SciPy)."""
     return _scipy_linalg().null_space(A, rcond=rtol)
 
 

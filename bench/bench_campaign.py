@@ -4,10 +4,10 @@ A fresh process per measurement keeps one measurement's memory and warm caches o
 next: `ru_maxrss` of RUSAGE_SELF is the peak resident set of that process, of
 RUSAGE_CHILDREN the largest of its reaped children (the campaign's worker processes).
 
-    python -m ndacatch.bench_campaign campaign TRIALS WORKERS OUT_DIR
-    python -m ndacatch.bench_campaign trial          # one paper trial with its logs
-    python -m ndacatch.bench_campaign import         # `import ndacatch` alone
-    python -m ndacatch.bench_campaign pybullet TICKS # the pybullet + cv2 scene
+    python bench/bench_campaign.py campaign TRIALS WORKERS OUT_DIR
+    python bench/bench_campaign.py trial          # one paper trial with its logs
+    python bench/bench_campaign.py import         # `import ndacatch` alone
+    python bench/bench_campaign.py pybullet TICKS # the pybullet + cv2 scene
 
 Each prints one JSON line on stdout.
 """
@@ -58,7 +58,8 @@ def child(argv: list[str]) -> dict:
         return {"trials": trials, "workers": workers, "wall_s": wall, "caught": s["caught"],
                 "self_kb": vm_hwm_kb(), "children_kb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss}
     if what == "pybullet":
-        from ndacatch import bench_pybullet, catching  # noqa: PLC0415
+        import bench_pybullet  # noqa: PLC0415
+        from ndacatch import catching  # noqa: PLC0415
         from ndacatch.data import NDA_HAND_URDF  # noqa: PLC0415
 
         s = catching.load_scenario()
@@ -74,7 +75,7 @@ def child(argv: list[str]) -> dict:
 def measure(*args, timeout: float | None = None) -> dict:
     """Run `child(args)` in a fresh interpreter and return its JSON (stderr, e.g. the
     campaign's progress bar, goes to ours)."""
-    cmd = [sys.executable, "-m", "ndacatch.bench_campaign", *map(str, args)]
+    cmd = [sys.executable, str(Path(__file__).resolve()), *map(str, args)]
     out = subprocess.run(cmd, stdout=subprocess.PIPE, text=True, check=True, timeout=timeout).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -101,7 +102,7 @@ def memory(pybullet_ticks: int | None = 1000) -> dict:
     the pybullet + cv2 scene over `pybullet_ticks` ticks (None: skipped)."""
     out = {"import_ndacatch": measure("import"), "one_trial": measure("trial")}
     if pybullet_ticks:
-        from ndacatch import bench_pybullet  # noqa: PLC0415
+        import bench_pybullet  # noqa: PLC0415
 
         why = bench_pybullet.missing()
         out["pybullet_scene"] = {"not_run": why} if why else measure("pybullet", pybullet_ticks)

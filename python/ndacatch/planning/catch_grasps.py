@@ -60,6 +60,7 @@ class Plan:
 
     @property
     def feasible(self) -> list[Candidate]:
+        """The candidates with a feasible grasp."""
         return [c for c in self.candidates if c.feasible]
 
     def nearest(self, z: float) -> int:
@@ -75,7 +76,9 @@ class Plan:
 
     # --- I/O -------------------------------------------------------------------------
     def to_dict(self) -> dict:
+        """The plan as a JSON-ready dict (NaN as None)."""
         def clean(v):
+            """v with arrays as lists and NaN as None, recursively."""
             if isinstance(v, np.ndarray):
                 return clean(v.tolist())
             if isinstance(v, float):
@@ -91,10 +94,12 @@ class Plan:
         return clean(d)
 
     def save(self, path) -> None:
+        """Write the plan as JSON to `path`."""
         Path(path).write_text(json.dumps(self.to_dict(), indent=1))
 
     @classmethod
     def load(cls, path) -> "Plan":
+        """A plan from a JSON file written by save(); ValueError naming the file otherwise."""
         try:
             d = json.loads(Path(path).read_text())
             return cls.from_dict(d)
@@ -103,12 +108,15 @@ class Plan:
 
     @classmethod
     def from_dict(cls, d: dict) -> "Plan":
+        """A plan from the dict of to_dict()."""
         def arr(v):  # JSON null -> NaN, in vectors and matrices
+            """A float array from a JSON list (of lists); null becomes NaN."""
             if v and isinstance(v[0], list):
                 return np.array([[np.nan if x is None else x for x in row] for row in v], dtype=float)
             return np.array([np.nan if x is None else x for x in v], dtype=float)
 
         def num(v):
+            """A float from a JSON number; null becomes NaN."""
             return float("nan") if v is None else float(v)
 
         cands = []
@@ -165,6 +173,7 @@ class Plan:
 
 
 def _candidate(c) -> Candidate:
+    """A Candidate from the C++ planner's candidate."""
     return Candidate(
         z_c=float(c.z_c), ball_center=np.array(c.ball_center), feasible=bool(c.feasible),
         primary_feasible=bool(c.primary_feasible), reason=c.reason, sigma_primary=float(c.sigma_primary),

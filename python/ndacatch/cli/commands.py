@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ndacatch import examples
-from ndacatch.report import format_report, grasp_report
+from ndacatch.grasp import examples
+from ndacatch.grasp.report import format_report, grasp_report
 
 
 class CliError(Exception):
@@ -43,9 +43,9 @@ def load_matrix(path: str, name: str) -> np.ndarray:
 
 
 def _analyze_catch(args) -> int:
-    """HO vs AHO for a catch planned with the NDA Hand on its arm (issue 7)."""
+    """HO vs AHO for a catch planned with the NDA Hand on its arm."""
     from ndacatch import ArmHand  # noqa: PLC0415
-    from ndacatch.arm_planning import plan_arm_hand_grasp  # noqa: PLC0415
+    from ndacatch.planning import plan_arm_hand_grasp  # noqa: PLC0415
 
     try:
         r = plan_arm_hand_grasp(ArmHand.default(), args.catch, model=args.model, objective=args.objective)
@@ -77,6 +77,7 @@ def _analyze_catch(args) -> int:
 
 
 def cmd_analyze(args) -> int:
+    """`ndacatch analyze`: the properties of a built-in grasp, of G and J from files, or of a planned catch."""
     if args.catch is not None:
         return _analyze_catch(args)
     if args.G or args.J:
@@ -100,8 +101,9 @@ def cmd_analyze(args) -> int:
 
 
 def cmd_plan(args) -> int:
+    """`ndacatch plan`: the catching-grasp plan, its table and pictures."""
     from ndacatch import Hand, plan_catch_grasps  # noqa: PLC0415
-    from ndacatch.plots import plot_hand_grasps, plot_sigma  # noqa: PLC0415
+    from ndacatch.planning.plots import plot_hand_grasps, plot_sigma  # noqa: PLC0415
 
     try:
         hand = Hand.from_urdf(args.urdf) if args.urdf else Hand.nda()
@@ -128,7 +130,9 @@ def cmd_plan(args) -> int:
 
 
 def cmd_catch(args) -> int:
-    from ndacatch import catching, trial_plots  # noqa: PLC0415
+    """`ndacatch catch`: one throw, its summary, trial.json and pictures."""
+    from ndacatch import catching  # noqa: PLC0415
+    from ndacatch.catching import trial_plots  # noqa: PLC0415
 
     try:
         scenario = catching.load_scenario(args.scenario)
@@ -156,6 +160,7 @@ def cmd_catch(args) -> int:
 
 
 def cmd_campaign(args) -> int:
+    """`ndacatch campaign`: run or continue a campaign, then its summary and report."""
     from ndacatch import campaign  # noqa: PLC0415
 
     try:
@@ -170,6 +175,7 @@ def cmd_campaign(args) -> int:
 
 
 def cmd_report(args) -> int:
+    """`ndacatch report`: redraw a campaign's summary and report from its records."""
     from ndacatch import campaign  # noqa: PLC0415
 
     records = campaign.read_records(args.dir)
@@ -182,25 +188,8 @@ def cmd_report(args) -> int:
     return 0
 
 
-def cmd_bench(args) -> int:
-    for name in ("repeat", "max_trials", "sim_trials"):
-        if getattr(args, name) < 1:
-            raise CliError(f"--{name.replace('_', '-')} must be >= 1, got {getattr(args, name)}")
-    if args.out and Path(args.out).suffix != ".md":
-        raise CliError(f"--out: give a .md file (the JSON goes next to it), got {args.out}")
-    if args.suite == "grasp" and not args.out:  # the original `ndacatch bench`
-        from ndacatch import bench  # noqa: PLC0415
-
-        return bench.main(args)
-    from ndacatch import bench_compare  # noqa: PLC0415
-
-    try:
-        return bench_compare.main(args)
-    except (ValueError, TypeError) as err:
-        raise CliError(str(err)) from err
-
-
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of `ndacatch` and its subcommands."""
     parser = argparse.ArgumentParser(prog="ndacatch", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -255,26 +244,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the plan as JSON instead of a table")
     p.set_defaults(func=cmd_plan)
 
-    p = sub.add_parser("bench", help="benchmarks: the grasp math against numpy/SciPy (default), the simulation "
-                                      "against pybullet + OpenCV, campaign throughput, memory")
-    p.add_argument("--suite", choices=["grasp", "sim", "campaign", "memory", "all"], default="grasp",
-                   help="what to measure (default grasp; the pybullet side of sim needs the bench extra: "
-                        "pip install 'ndacatch[bench]')")
-    p.add_argument("--out", help="write the tables to this .md file and the figures to the .json next to it")
-    p.add_argument("--quick", action="store_true", help="a smoke run: campaigns up to 100 trials, one short "
-                                                        "pybullet trial, fewer grasp calls")
-    p.add_argument("--max-trials", type=int, default=10000,
-                   help="largest campaign of the 1e2, 1e3, 1e4 series (default 10000)")
-    p.add_argument("--sim-trials", type=int, default=3, help="throws timed on each side by the sim suite (default 3)")
-    p.add_argument("--repeat", type=int, default=20000, help="calls per grasp-math timing (default 20000)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    p.set_defaults(func=cmd_bench)
     return parser
 
 
 def main(argv=None) -> int:
+    """The `ndacatch` console script: parse `argv` (default sys.argv[1:]), run the command and
+    return its exit status (2 for a user error, printed without a traceback)."""
     args = build_parser().parse_args(argv)
-    args.argv = list(sys.argv[1:] if argv is None else argv)  # for reports that quote their command
     try:
         return args.func(args)
     except CliError as err:
@@ -283,7 +259,3 @@ def main(argv=None) -> int:
     except BrokenPipeError:  # the reader (e.g. `| head`) left: not an error of ours
         sys.stderr.close()
         return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,6 +1,6 @@
 """Long-run stability: many consecutive catching trials in one process, and the memory they keep.
 
-`python -m ndacatch.reliability --trials 10000` runs trials 0..N-1 of a scenario (default: the
+`python bench/reliability.py --trials 10000` runs trials 0..N-1 of a scenario (default: the
 built-in paper.toml; trial i uses seed i) one after another in this process, samples the resident
 set size (/proc/self/statm) every K trials, and reports the growth after a warm-up (the first
 trials fill caches, the allocator's arenas and the plan) as the RSS difference and as the slope
@@ -78,6 +78,7 @@ def trial_runner(scenario=None):
 
 
 def format_report(r: dict, seconds: float) -> str:
+    """The figures of measure() as the text the script prints."""
     mib = 1024 * 1024
     slope = "-" if r["slope_bytes_per_trial"] is None else f"{r['slope_bytes_per_trial']:.1f} bytes/trial"
     return "\n".join([
@@ -90,7 +91,8 @@ def format_report(r: dict, seconds: float) -> str:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m ndacatch.reliability",
+    """The command line of bench/reliability.py; 1 if a trial raised, 2 for bad arguments."""
+    ap = argparse.ArgumentParser(prog="python bench/reliability.py",
                                  description="N consecutive trials in one process: memory growth and errors.")
     ap.add_argument("--trials", type=int, default=10000)
     ap.add_argument("--every", type=int, default=100, help="sample RSS every K trials")

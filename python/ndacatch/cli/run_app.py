@@ -12,10 +12,12 @@ from ndacatch.data import DATA_DIR, NDA_ARM_URDF, NDA_HAND_URDF
 
 
 def binary() -> Path:
+    """Where the package installs apps/ndacatch_run (beside the _core module, in bin/)."""
     return Path(_core.__file__).parent / "bin" / "ndacatch_run"
 
 
 def main(argv=None) -> int:
+    """Run the C++ app with `argv` (default sys.argv[1:]) plus the package's defaults."""
     args = list(sys.argv[1:] if argv is None else argv)
     if "--scenario" not in args:
         args += ["--scenario", str(DATA_DIR / "scenarios" / "paper.toml")]

@@ -55,12 +55,14 @@ def grasp_report(G, J_hand, J_arm=None, rtol: float = 1e-9) -> dict:
 
 
 def _cell(value) -> str:
+    """A table cell: yes/no for booleans."""
     if isinstance(value, bool):
         return "yes" if value else "no"
     return str(value)
 
 
 def _manip_cells(m: dict) -> tuple[str, str]:
+    """The sigma and eigenvalue cells of a manipulability dict."""
     if not m["defined"]:
         return "undefined", "-"
     eig = ", ".join(f"{d:.4g}" for d in m["eigenvalues"])

@@ -1,4 +1,4 @@
-"""`ndacatch bench`: timings of the core in one run, figures rather than pass/fail.
+"""`python bench/run.py --suite grasp`: timings of the core in one run, figures rather than pass/fail.
 
 - the grasp math per call (bench/bench_core.cpp's grasp: three hard contacts 120 degrees
   apart on a 31 mm ball, G 6 x 9, J 9 x 9) in C++, through the Python binding, and for the
@@ -17,8 +17,10 @@ from pathlib import Path
 import numpy as np
 
 import ndacatch as nc
-from ndacatch import _core
-from ndacatch import numpy_reference as ref
+import numpy_reference as ref
+
+# The C++ bench binaries are built, not installed: scripts/setup.sh puts them in build/py.
+BUILD_DIR = Path(__file__).resolve().parent.parent / "build" / "py"
 
 
 def bench_grasp() -> tuple[np.ndarray, np.ndarray]:
@@ -32,15 +34,18 @@ def bench_grasp() -> tuple[np.ndarray, np.ndarray]:
 
 
 def median_us(fn, number: int, repeat: int = 15) -> float:
+    """Median time per call of fn in microseconds, over `repeat` runs of `number` calls."""
     return float(np.median(timeit.repeat(fn, number=number, repeat=repeat)) / number * 1e6)
 
 
 def cpp_binary() -> Path | None:
-    exe = Path(_core.__file__).parent / "bin" / "ndacatch_bench_core"
+    """bench/bench_core.cpp's binary in build/py (None when it is not built)."""
+    exe = BUILD_DIR / "ndacatch_bench_core"
     return exe if exe.exists() else None
 
 
 def run(calls: int = 20000) -> dict:
+    """Time the grasp math, the hand Jacobian and the plan in C++, through the binding and in numpy."""
     G, J = bench_grasp()
     out: dict = {"grasp": "3 hard contacts, G 6x9, J 9x9"}
     exe = cpp_binary()
@@ -53,7 +58,7 @@ def run(calls: int = 20000) -> dict:
         out["cpp_sigma"] = cpp["sigma"]
     else:
         out["cpp"] = None
-        out["cpp_missing"] = "bench binary not installed next to the module"
+        out["cpp_missing"] = f"bench binary not built ({BUILD_DIR / 'ndacatch_bench_core'}; run scripts/setup.sh)"
     n_py = max(calls // 10, 100)
     out["python"] = {
         "manipulability_us": median_us(lambda: nc.manipulability(G, J), n_py),
@@ -83,6 +88,7 @@ def run(calls: int = 20000) -> dict:
 
 
 def format_table(r: dict) -> str:
+    """The figures of run() as the table `--suite grasp` prints."""
     rows = [f"Grasp math per call, median ({r['grasp']})", "",
             f"{'':18}{'C++':>12}{'Python binding':>18}{'numpy/SciPy':>14}{'numpy/C++':>12}"]
     for key, label in (("manipulability_us", "manipulability"), ("analyze_grasp_us", "analyze_grasp")):
@@ -101,6 +107,7 @@ def format_table(r: dict) -> str:
 
 
 def main(args) -> int:
+    """Print the grasp suite's figures (a table, or JSON with args.json)."""
     r = run(args.repeat)
     print(json.dumps(r, indent=2) if args.json else format_table(r))
     return 0

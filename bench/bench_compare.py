@@ -1,17 +1,18 @@
-"""`ndacatch bench --suite ...`: ndacatch side by side with what users would pick instead.
+"""The benchmark suites of `python bench/run.py --suite ...`: ndacatch side by side with what
+users would pick instead.
 
 Suites (`--suite all` runs them in this order, in one process, on one machine):
 
-- grasp: the grasp math per call against numpy/SciPy (`ndacatch.bench`, unchanged);
+- grasp: the grasp math per call against numpy/SciPy (`bench_grasp`);
 - sim: one 1 kHz tick of the paper scenario, ndacatch (C++ Bullet world, analytic renderer,
   C++ tracker and phase controller, timed inside `run_trial`) against the same scene in
-  pybullet + OpenCV's Python bindings (`ndacatch.bench_pybullet`, timed from Python), stage
+  pybullet + OpenCV's Python bindings (`bench_pybullet`, timed from Python), stage
   by stage: median and p99 per tick and their ratio, the two interleaved trial by trial;
 - campaign: `run_campaign` throughput with 1 and 2 workers at 1e2, 1e3, 1e4 trials
-  (`ndacatch.bench_campaign`, a fresh process per run);
+  (`bench_campaign`, a fresh process per run);
 - memory: peak resident memory of one trial, of a campaign worker, of the pybullet scene.
 
-`--out docs/benchmarks.md` writes the tables (with the machine, date and command) and the
+`python bench/run.py --suite all --out docs/benchmarks.md` writes the tables (with the machine, date and command) and the
 raw figures as JSON next to it (docs/benchmarks.json). Without pybullet / opencv-python-
 headless (the `bench` extra) the pybullet columns say "not run" and why.
 """
@@ -42,6 +43,7 @@ def stats(us) -> dict:
 
 
 def _bar(total, desc, unit):
+    """A transient tqdm progress bar on stderr."""
     from tqdm import tqdm  # noqa: PLC0415
 
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, dynamic_ncols=True, leave=False)
@@ -57,7 +59,8 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
     timing (the per-tick figures) and bare (the wall time per tick); then the pybullet scene
     runs the same ticks. `ticks` caps the ticks per trial (both sides get the same ones).
     """
-    from ndacatch import bench_pybullet, catching  # noqa: PLC0415
+    import bench_pybullet  # noqa: PLC0415
+    from ndacatch import catching  # noqa: PLC0415
     from ndacatch.data import NDA_HAND_URDF  # noqa: PLC0415
 
     if isinstance(trials, bool) or not isinstance(trials, int) or trials < 1:
@@ -102,6 +105,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
         bar.close()
 
     def block(times, wall, count):
+        """Per-stage statistics, wall time per tick and real-time factor of one side."""
         total = np.sum([times[k] for k in STAGES], axis=0)
         out = {k: stats(times[k]) for k in STAGES}
         out["total"] = stats(total)
@@ -128,6 +132,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
 
 
 def _version(dist: str) -> str | None:
+    """The installed version of a distribution (None if absent)."""
     try:
         from importlib.metadata import version  # noqa: PLC0415
 
@@ -139,6 +144,7 @@ def _version(dist: str) -> str | None:
 # --- everything, and the report -----------------------------------------------------------
 
 def machine() -> dict:
+    """The machine the figures were measured on: CPU, cores, OS, Python and library versions."""
     cpu = platform.processor() or ""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -153,6 +159,7 @@ def machine() -> dict:
 
 
 def _load() -> list[float]:
+    """The load averages now (empty where the OS has none)."""
     try:
         return [round(x, 2) for x in os.getloadavg()]
     except OSError:
@@ -174,20 +181,20 @@ def run(suites=SUITES, *, quick: bool = False, max_trials: int = COUNTS[-1], sim
     out = {"machine": machine(), "load_before": _load(), "quick": quick, "load_at_start_of": {}}
     if "grasp" in suites:
         out["load_at_start_of"]["grasp"] = _load()
-        from ndacatch import bench  # noqa: PLC0415
+        import bench_grasp  # noqa: PLC0415
 
-        out["grasp"] = bench.run(repeat)
+        out["grasp"] = bench_grasp.run(repeat)
     if "sim" in suites:
         out["load_at_start_of"]["sim"] = _load()
         out["sim"] = sim_compare(sim_trials, sim_ticks, progress=progress)
     if "campaign" in suites:
-        from ndacatch import bench_campaign  # noqa: PLC0415
+        import bench_campaign  # noqa: PLC0415
 
         out["load_at_start_of"]["campaign"] = _load()
         counts = tuple(c for c in COUNTS if c <= max_trials) or (max_trials,)
         out["campaign"] = bench_campaign.campaign_scaling(counts)
     if "memory" in suites:
-        from ndacatch import bench_campaign  # noqa: PLC0415
+        import bench_campaign  # noqa: PLC0415
 
         out["load_at_start_of"]["memory"] = _load()
         out["memory"] = bench_campaign.memory(300 if quick else 1000)
@@ -201,10 +208,12 @@ def run(suites=SUITES, *, quick: bool = False, max_trials: int = COUNTS[-1], sim
 
 
 def _us(x: float) -> str:
+    """Microseconds for a table cell."""
     return f"{x:,.0f}" if x >= 100 else f"{x:.1f}"
 
 
 def _mb(kb) -> str:
+    """kB as MB for a table cell."""
     return f"{kb / 1024:.0f} MB"
 
 
@@ -222,11 +231,11 @@ def to_markdown(r: dict, command: str) -> str:
              + f"after: {r['load_after']}"
              + (" (a quick smoke run: small counts)" if r.get("quick") else "") + ".", ""]
     if "grasp" in r:
-        from ndacatch import bench  # noqa: PLC0415
+        import bench_grasp  # noqa: PLC0415
 
         lines += ["## Grasp math per call: C++ and the binding against numpy/SciPy", "",
-                  "The same formulas in `ndacatch.numpy_reference` (numpy + SciPy), timed per call "
-                  "(medians of 15 repeats).", "", "```", bench.format_table(r["grasp"]), "```", ""]
+                  "The same formulas in `bench/numpy_reference.py` (numpy + SciPy), timed per call "
+                  "(medians of 15 repeats).", "", "```", bench_grasp.format_table(r["grasp"]), "```", ""]
     if "sim" in r:
         lines += _sim_markdown(r["sim"])
     if "campaign" in r:
@@ -271,6 +280,7 @@ def to_markdown(r: dict, command: str) -> str:
 
 
 def _sim_markdown(s: dict) -> list[str]:
+    """The sim suite's section of docs/benchmarks.md."""
     nd, pb = s["ndacatch"], s["pybullet"]
     lines = ["## One simulation tick: ndacatch against pybullet + OpenCV", "",
              f"The {s['scenario']} scenario ({s['trials']} throw(s), seeds {s['seed']}-{s['seed'] + s['trials'] - 1}"
@@ -322,11 +332,12 @@ def _sim_markdown(s: dict) -> list[str]:
 
 
 def main(args) -> int:
-    """The CLI entry (`ndacatch bench --suite ...`); argument errors raise ValueError."""
+    """The entry of `python bench/run.py --suite ...` for figures written to a file or more
+    than the grasp suite; argument errors raise ValueError."""
     suites = SUITES if args.suite == "all" else (args.suite,)
     r = run(suites, quick=args.quick, max_trials=args.max_trials, sim_trials=args.sim_trials,
             repeat=args.repeat, progress=True)
-    command = "ndacatch " + " ".join(shlex.quote(a) for a in getattr(args, "argv", ["bench"]))
+    command = "python bench/run.py " + " ".join(shlex.quote(a) for a in args.argv)
     md = to_markdown(r, command)
     if args.out:
         out = Path(args.out)

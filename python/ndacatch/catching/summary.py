@@ -1,91 +1,17 @@
-"""One catching trial of seed 000 in simulation: scenarios, the trial, its summary.
-
-`load_scenario(path=None)` reads a scenario TOML (None: the built-in paper.toml, the seed's
-set-up); `run_trial(scenario, seed)` runs the 1 kHz loop world -> camera -> tracker ->
-phase controller -> world in C++ with the GIL released and returns a TrialResult.
-The catching-grasp plan of a scenario is computed once (about 0.4 s) and cached.
-"""
+"""The summary of a catching trial: its JSON record (trial.json) and the text a person reads."""
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 
 from ndacatch import _core
-from ndacatch.data import DATA_DIR
-
-SCENARIO_DIR = DATA_DIR / "scenarios"
-DEFAULT_SCENARIO = SCENARIO_DIR / "paper.toml"
-OUTCOMES = ("caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach")
-
-_plans: dict = {}
-_hands: dict = {}
-
-
-def load_scenario(path=None):
-    """A Scenario from a TOML file (None: the built-in paper.toml). Unknown keys, wrong types
-    and impossible values raise ValueError naming the key."""
-    p = DEFAULT_SCENARIO if path is None else Path(path)
-    if not p.is_file():
-        raise ValueError(f"no scenario file {p}")
-    return _core._load_scenario_file(str(p))
-
-
-def _hand_key(scenario) -> tuple:
-    return (scenario.hand_urdf or "", (scenario.arm_urdf or "<default>") if scenario.mode == "arm" else None)
-
-
-def scenario_hand(scenario):
-    """The hand of a scenario (its hand_urdf, or the NDA Hand), loaded once; in arm mode the
-    ArmHand of its arm_urdf (default: the built-in catching stage) carrying that hand."""
-    from ndacatch import ArmHand, Hand  # noqa: PLC0415
-    from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF  # noqa: PLC0415
-
-    key = _hand_key(scenario)
-    if key not in _hands:
-        hand_path = scenario.hand_urdf or str(NDA_HAND_URDF)
-        if key[1] is None:
-            _hands[key] = Hand.from_urdf(hand_path)
-        else:
-            _hands[key] = ArmHand.from_urdf(scenario.arm_urdf or str(NDA_ARM_URDF), hand_path)
-    return _hands[key]
-
-
-def _planner_key(scenario) -> tuple:
-    o = scenario.planner
-    return (_hand_key(scenario), o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.y_extra), tuple(o.primary_angles_deg),
-            o.offset_limit_deg, o.model, o.min_clearance, o.standby_open_deg, o.ball_speed_x, o.x2,
-            o.max_evaluations)
-
-
-def scenario_plan(scenario):
-    """The C++ catching-grasp plan of a scenario, computed once per planner setting."""
-    key = _planner_key(scenario)
-    if key not in _plans:
-        _plans[key] = _core._plan_catch_grasps(scenario_hand(scenario), scenario.planner)
-    return _plans[key]
-
-
-def run_trial(scenario=None, seed: int = 0, *, log: bool = True, time_stages: bool = False):
-    """Run one throw of `scenario` (default: the built-in paper scenario) with `seed`.
-
-    Returns a TrialResult: outcome ('caught', 'missed', 'bounced_off', 'dropped', 'late',
-    'lost_track', 'out_of_reach'), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
-    sigma_achieved, catch_point, and 1 kHz logs (t, ball_true, ball_measured, q, q_target,
-    phase). The same scenario and seed give the same result.
-    """
-    if scenario is None:
-        scenario = load_scenario()
-    if not isinstance(scenario, _core.Scenario):
-        raise TypeError(f"scenario must be an ndacatch.Scenario (see load_scenario), got {type(scenario).__name__}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    return _core._run_trial(scenario, scenario_hand(scenario), scenario_plan(scenario), int(seed), log, time_stages)
+from ndacatch.catching.scenario import scenario_hand, scenario_plan
 
 
 def _num(x):
+    """A float for JSON: NaN (not happened, not defined) becomes None."""
     x = float(x)
     return None if math.isnan(x) else x
 
@@ -137,9 +63,11 @@ def trial_summary(result, scenario=None) -> dict:
 def format_summary(d: dict) -> str:
     """The summary a person reads after `ndacatch catch`."""
     def ms(t):
+        """A time in ms, or '-'."""
         return "-" if t is None else f"{t * 1e3:.0f} ms"
 
     def mm(z):
+        """A height in mm with its sign, or '-'."""
         return "-" if z is None else f"{z * 1e3:+.1f} mm"
 
     cp = d["catch_point"]

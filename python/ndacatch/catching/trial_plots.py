@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from ndacatch import _core
-from ndacatch.plots import _pyplot
+from ndacatch._matplotlib import pyplot as _pyplot
 
 PHASES = ("standby", "pre-shape", "catching", "holding")
 
 
 def _event_lines(ax, result):
+    """Vertical marks at the line 1, line 2 and first-contact times."""
     for t, label, style in ((result.t_line1, "line 1", ":"), (result.t_line2, "line 2", "-."),
                             (result.t_contact, "contact", "--")):
         if np.isfinite(t):
@@ -76,6 +77,7 @@ def plot_joints(result, hand, path) -> None:
 
 
 def _frame(scenario, hand, result, i, camera, noise_std=0.0, seed=0, presentation=False):
+    """The camera image of tick i of a trial (the hand and arm where they were then)."""
     if result.arm_q.shape[1] == 0:
         scene = _core.scene_at(scenario, hand, result.q[i], result.ball_true[i], presentation)
     else:  # the hand where the arm had carried it at tick i

@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ndacatch._core import ContactModel, Hand, grasp_matrix
-from ndacatch.planning import Candidate, contact_model, plan_catch_grasps
-from ndacatch.report import grasp_report
+from ndacatch.grasp.report import grasp_report
+from ndacatch.planning.catch_grasps import Candidate, contact_model, plan_catch_grasps
 
 # What the AHO system must have for a grasp to count (names of GraspAnalysis fields;
 # "not_defective" is N(J_AHO^T) = 0, the seed's condition 6.2).
@@ -60,6 +60,7 @@ class ArmHandGrasp:
 
 
 def _has(report: dict, prop: str) -> bool:
+    """Whether the AHO system of a report has a property (a not_ name negates it)."""
     if prop.startswith("not_"):
         return not report["arm_hand"][prop[4:]]
     return bool(report["arm_hand"][prop])
@@ -76,6 +77,7 @@ def analyze_planned_grasp(hand: Hand, grasp: Candidate, model) -> dict:
 
 
 def _plan_at(hand: Hand, q_arm: np.ndarray, ball: np.ndarray, model: ContactModel, **planner) -> Candidate:
+    """The catching grasp of the ball with the arm at q_arm (left there)."""
     hand.arm_q = q_arm
     plan = plan_catch_grasps(hand, x_c=float(ball[0]), y_c=float(ball[1]), z_c=[float(ball[2])],
                              model=model, **planner)
@@ -92,6 +94,7 @@ def centering_arm_q(hand: Hand, ball_center, target_in_palm=NOMINAL_BALL_IN_PALM
     q0 = hand.mid_range()
 
     def residual(qa):
+        """The ball in the palm frame at arm coordinates qa, minus the target."""
         hand.arm_q = qa
         T = hand.link_pose(q0, palm)
         return T[:3, :3].T @ (ball - T[:3, 3]) - target_in_palm
@@ -112,22 +115,9 @@ def centering_arm_q(hand: Hand, ball_center, target_in_palm=NOMINAL_BALL_IN_PALM
     return qa
 
 
-def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="hard_finger",
-                        require=("not_defective", "motion_controllable"), objective: str = "hand",
-                        max_evaluations: int = 60, linear_step: float = 0.01, angular_step: float = 0.2,
-                        **planner) -> ArmHandGrasp:
-    """Choose q_a and q together for catching a ball at `ball_center` (world, m).
-
-    arm_hand: an ArmHand (default ArmHand.default()). model: the contact model. require: the
-    properties the AHO system must have (any of PROPERTIES). objective: "hand" maximises the
-    fingers' sigma (seed 000's measure), "arm_hand" the AHO system's (the measure with J_AHO;
-    the one to use with soft fingers, where the hand alone is defective and its sigma 0). The
-    contact offsets are always the seed's sigma-optimal ones for the hand. The search starts where the arm
-    brings the ball to the seed's catching point in the palm (0.07, 0, 0) and moves each arm
-    coordinate by +-step (halved when nothing improves) while sigma grows, within the limits.
-    Further keyword arguments go to plan_catch_grasps (offset_limit_deg, min_clearance, ...).
-    The arm_hand's arm_q is left as it was.
-    """
+def _checked_arguments(arm_hand, ball_center, require, objective, max_evaluations):
+    """The ArmHand (default ArmHand.default()) and the ball centre as a float array, after
+    checking every argument of plan_arm_hand_grasp; TypeError/ValueError name the bad one."""
     from ndacatch import ArmHand  # noqa: PLC0415 - avoid an import cycle
 
     arm_hand = ArmHand.default() if arm_hand is None else arm_hand
@@ -154,6 +144,52 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
         raise ValueError(f"unknown properties {unknown}; choose from {PROPERTIES}")
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, (int, np.integer)) or max_evaluations < 1:
         raise ValueError("max_evaluations must be a positive integer")
+    return arm_hand, ball
+
+
+def _compass_search(score, start, lim, steps0, max_evaluations, evaluations):
+    """Move each coordinate of `start` by +-step within `lim`, keeping the first move that
+    raises score(q)[0] and halving the steps when none does, until the steps are 1/16 of
+    `steps0` or evaluations() reaches max_evaluations. Returns (best score, best q)."""
+    best_q = start
+    best = score(best_q)
+    steps = steps0.copy()
+    while evaluations() < max_evaluations and np.any(steps > steps0 / 16):
+        improved = False
+        for k in range(len(best_q)):
+            for sign in (1.0, -1.0):
+                if evaluations() >= max_evaluations:
+                    break
+                trial = best_q.copy()
+                trial[k] = np.clip(trial[k] + sign * steps[k], lim[k, 0], lim[k, 1])
+                if trial[k] == best_q[k]:
+                    continue
+                s = score(trial)
+                if s[0] > best[0]:
+                    best, best_q, improved = s, trial, True
+                    break
+        if not improved:
+            steps /= 2
+    return best, best_q
+
+
+def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="hard_finger",
+                        require=("not_defective", "motion_controllable"), objective: str = "hand",
+                        max_evaluations: int = 60, linear_step: float = 0.01, angular_step: float = 0.2,
+                        **planner) -> ArmHandGrasp:
+    """Choose q_a and q together for catching a ball at `ball_center` (world, m).
+
+    arm_hand: an ArmHand (default ArmHand.default()). model: the contact model. require: the
+    properties the AHO system must have (any of PROPERTIES). objective: "hand" maximises the
+    fingers' sigma (seed 000's measure), "arm_hand" the AHO system's (the measure with J_AHO;
+    the one to use with soft fingers, where the hand alone is defective and its sigma 0). The
+    contact offsets are always the seed's sigma-optimal ones for the hand. The search starts where the arm
+    brings the ball to the seed's catching point in the palm (0.07, 0, 0) and moves each arm
+    coordinate by +-step (halved when nothing improves) while sigma grows, within the limits.
+    Further keyword arguments go to plan_catch_grasps (offset_limit_deg, min_clearance, ...).
+    The arm_hand's arm_q is left as it was.
+    """
+    arm_hand, ball = _checked_arguments(arm_hand, ball_center, require, objective, max_evaluations)
     cm = contact_model(model)
     lim = arm_hand.arm_joint_limits
     steps0 = np.array([linear_step if t == "prismatic" else angular_step for t in arm_hand.arm_joint_types])
@@ -161,6 +197,7 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
     evaluations = 0
 
     def score(qa):
+        """The grasp planned at arm coordinates qa: (sigma, or -inf if unfit; it; its report; why unfit)."""
         nonlocal evaluations
         evaluations += 1
         c = _plan_at(arm_hand, qa, ball, cm, **planner)
@@ -177,25 +214,8 @@ def plan_arm_hand_grasp(arm_hand=None, ball_center=(0.07, 0.0, 0.0), *, model="h
         home = np.clip(np.zeros(len(lim)), lim[:, 0], lim[:, 1])
         fixed = _plan_at(arm_hand, home, ball, cm, **planner)
         fixed_report = analyze_planned_grasp(arm_hand, fixed, cm) if fixed.feasible else None
-        best_q = centering_arm_q(arm_hand, ball)
-        best = score(best_q)
-        steps = steps0.copy()
-        while evaluations < max_evaluations and np.any(steps > steps0 / 16):
-            improved = False
-            for k in range(len(best_q)):
-                for sign in (1.0, -1.0):
-                    if evaluations >= max_evaluations:
-                        break
-                    trial = best_q.copy()
-                    trial[k] = np.clip(trial[k] + sign * steps[k], lim[k, 0], lim[k, 1])
-                    if trial[k] == best_q[k]:
-                        continue
-                    s = score(trial)
-                    if s[0] > best[0]:
-                        best, best_q, improved = s, trial, True
-                        break
-            if not improved:
-                steps /= 2
+        best, best_q = _compass_search(score, centering_arm_q(arm_hand, ball), lim, steps0, max_evaluations,
+                                       lambda: evaluations)
     finally:
         arm_hand.arm_q = keep
     sigma, grasp, rep, reason = best

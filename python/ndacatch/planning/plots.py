@@ -4,17 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ndacatch._matplotlib import pyplot as _pyplot
+
 # Side view looks along +y (x right, z up); front view looks from the ball toward the palm (y, z).
 VIEWS = {"side (x-z)": (0, 2), "front (y-z)": (1, 2)}
-
-
-def _pyplot():
-    import matplotlib  # noqa: PLC0415 - optional at import time
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # noqa: PLC0415
-
-    return plt
 
 
 def plot_sigma(plan, path) -> None:
@@ -68,6 +61,7 @@ def draw_hand(ax, hand, q, axes=(0, 2), color="tab:blue", ball=None, contacts=No
 
 
 def _capsule_outline(s, e, r, n=12):
+    """The closed outline (x, y) of a 2-D capsule from s to e of radius r."""
     d = e - s
     L = np.linalg.norm(d)
     u = d / L if L > 0 else np.array([1.0, 0.0])

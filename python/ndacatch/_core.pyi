@@ -1,0 +1,1311 @@
+"""
+ndacatch C++ core: grasp analysis (seed 001), manipulability (seed 000), the hand model and the catching-grasp planner.
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactModel', 'DEFAULT_RTOL', 'GraspAnalysis', 'Hand', 'Manipulability', 'PlannerOptions', 'Renderer', 'Scenario', 'Scene', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'draw_perturbations', 'grasp_matrix', 'hand_jacobian', 'line1_position', 'manipulability', 'planar_grasp_matrix', 'render', 'scene_at', 'triangulate', 'world_scene']
+class ContactModel:
+    """
+    Contact model of one finger contact (seed 001, section 2). The value is the number of rows it contributes in a spatial grasp.
+    
+    Members:
+    
+      FRICTIONLESS : Frictionless point contact: 1 row.
+    
+      HARD_FINGER : Point contact with friction: 3 rows.
+    
+      SOFT_FINGER : Soft finger: friction plus the moment about the normal: 4 rows.
+    """
+    FRICTIONLESS: typing.ClassVar[ContactModel]
+    HARD_FINGER: typing.ClassVar[ContactModel]
+    SOFT_FINGER: typing.ClassVar[ContactModel]
+    __members__: typing.ClassVar[dict[str, ContactModel]]
+    @typing.overload
+    def __eq__(self, other: ContactModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ContactModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class GraspAnalysis:
+    """
+    Grasp properties of (G, J) read from null spaces (seed 001, section 3).
+    """
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The booleans and dimensions as a dict (JSON-ready).
+        """
+    @property
+    def defective(self) -> bool:
+        """
+        N(J^T) != 0: contact forces that no joint torque produces or balances.
+        """
+    @property
+    def dim_null_G(self) -> int:
+        ...
+    @property
+    def dim_null_Gt(self) -> int:
+        ...
+    @property
+    def dim_null_J(self) -> int:
+        ...
+    @property
+    def dim_null_Jt(self) -> int:
+        ...
+    @property
+    def indeterminate(self) -> bool:
+        """
+        N(G^T) != 0: the object can move while the contacts stay still.
+        """
+    @property
+    def internal_forces_controllable(self) -> bool:
+        """
+        N(G) ∩ N(J^T) = 0 (true also when N(G) = 0: there is nothing to control).
+        """
+    @property
+    def l(self) -> int:
+        """
+        Contact rows (columns of G, rows of J).
+        """
+    @property
+    def motion_controllable(self) -> bool:
+        """
+        rank GJ = rank G = n_v.
+        """
+    @property
+    def n_q(self) -> int:
+        """
+        Joints (columns of J).
+        """
+    @property
+    def n_v(self) -> int:
+        """
+        Object twist dimension (rows of G).
+        """
+    @property
+    def null_G(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Orthonormal basis of N(G), (l, dim).
+        """
+    @property
+    def null_Gt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Orthonormal basis of N(G^T), (n_v, dim).
+        """
+    @property
+    def null_J(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Orthonormal basis of N(J), (n_q, dim).
+        """
+    @property
+    def null_Jt(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Orthonormal basis of N(J^T), (l, dim).
+        """
+    @property
+    def rank_G(self) -> int:
+        ...
+    @property
+    def rank_GJ(self) -> int:
+        ...
+    @property
+    def rank_J(self) -> int:
+        ...
+    @property
+    def redundant(self) -> bool:
+        """
+        N(J) != 0: joint motions that do not move the contacts.
+        """
+    @property
+    def sufficient(self) -> bool:
+        """
+        N(G) != 0: internal (squeezing) forces exist.
+        """
+    @property
+    def uncontrollable_internal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Orthonormal basis of N(G) ∩ N(J^T), (l, dim): internal forces the joints cannot control.
+        """
+class ArmHandAnalysis:
+    """
+    HO and AHO grasp properties and seed 001's conditions (5.5), (6.2), (6.3).
+    """
+    def to_dict(self) -> dict:
+        """
+        Everything as a dict (JSON-ready).
+        """
+    @property
+    def arm_hand(self) -> GraspAnalysis:
+        """
+        GraspAnalysis of (G, [J_HO J_a]).
+        """
+    @property
+    def condition_5_5(self) -> bool:
+        """
+        lhs_5_5 == n_qa, the exact form of (5.5), equivalent to dim N(J_AHO^T) = 0. The seed writes '= 1', which is the case n_qa = 1 of its example.
+        """
+    @property
+    def condition_6_2(self) -> bool:
+        """
+        N(J_HO^T) ∩ N(J_a^T) = 0: the AHO grasp is not defective.
+        """
+    @property
+    def condition_6_3(self) -> bool:
+        """
+        N(J_HO^T G^T) ∩ N(J_a^T G^T) = 0: rank G J_AHO = n_v.
+        """
+    @property
+    def dim_intersection_6_2(self) -> int:
+        """
+        dim N(J_HO^T) ∩ N(J_a^T).
+        """
+    @property
+    def dim_intersection_6_3(self) -> int:
+        """
+        dim N(J_HO^T G^T) ∩ N(J_a^T G^T).
+        """
+    @property
+    def dim_null_GJ_arm_t(self) -> int:
+        """
+        dim N((G J_a)^T).
+        """
+    @property
+    def dim_null_GJ_hand_t(self) -> int:
+        """
+        dim N((G J_HO)^T).
+        """
+    @property
+    def dim_null_Jt_arm(self) -> int:
+        """
+        dim N(J_a^T).
+        """
+    @property
+    def hand(self) -> GraspAnalysis:
+        """
+        GraspAnalysis of (G, J_HO).
+        """
+    @property
+    def lhs_5_5(self) -> int:
+        """
+        dim N(J_AHO) - dim N(J_HO) + dim N(J_HO^T).
+        """
+    @property
+    def n_qa(self) -> int:
+        """
+        Arm joints.
+        """
+    @property
+    def null_GJ_arm_t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def null_GJ_hand_t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def null_Jt_arm(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Orthonormal basis of N(J_a^T).
+        """
+class Manipulability:
+    """
+    The manipulability ellipsoid of seed 000 (eqs. 1-11).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def axes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n_v, n_v): column i is the principal direction of eigenvalues[i].
+        """
+    @property
+    def eigenvalues(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n_v,) descending: squared semi-axes of {object twists with |theta_dot| <= 1}.
+        """
+    @property
+    def sigma(self) -> float:
+        """
+        The smallest eigenvalue d_p (eq. 5): 0 when some object direction cannot be moved.
+        """
+class Hand:
+    """
+    A multi-fingered hand read from URDF: fingers are the chains from the root link to
+    each leaf link (ordered by the leaf's name), whose sphere collision is the fingertip.
+    Joints are ordered finger by finger, base to tip. Positions in metres, angles in
+    radians, everything in the world frame (the hand's base at the origin).
+    """
+    @staticmethod
+    def from_urdf(path: str) -> Hand:
+        """
+        Load a hand from a URDF file. Raises ValueError naming what is wrong with it.
+        """
+    @staticmethod
+    def from_urdf_string(xml: str) -> Hand:
+        """
+        Load a hand from URDF text.
+        """
+    @staticmethod
+    def nda() -> Hand:
+        """
+        The NDA Hand of seed 000 (python/ndacatch/data/nda_hand.urdf).
+        """
+    def __repr__(self) -> str:
+        ...
+    def angular_jacobian(self, q: typing.Any, link: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        World-frame angular-velocity Jacobian (3, n_joints) of a link.
+        """
+    def arm_hand_jacobian(self, q: typing.Any, fingers: typing.Any, points: typing.Any, normals: typing.Any, models: typing.Any = ContactModel.HARD_FINGER) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        J_AHO = [J_HO J_a] (seed 001, eq. 4.1) from the model: (l, n_joints + n_arm_joints).
+        """
+    def arm_jacobian(self, q: typing.Any, fingers: typing.Any, points: typing.Any, normals: typing.Any, models: typing.Any = ContactModel.HARD_FINGER) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Arm Jacobian J_a (l, n_arm_joints) at the current arm_q, rows as hand_jacobian():
+        J_a qdot_a = v_s, the contact points carried rigidly with the palm (seed 001, section 4).
+        """
+    def clearance(self, q: typing.Any, ball_center: typing.Any, ball_radius: typing.Any, touching: typing.Any = None) -> tuple[float, str]:
+        """
+        (gap, pair): the smallest gap (m, negative: penetration) between bodies that must not touch:
+        the ball and every hand primitive but the fingertips of `touching` (default: all fingers),
+        different fingers, and fingers and palm.
+        """
+    def collision_primitives(self, q: typing.Any) -> list:
+        """
+        The collision primitives placed in the world at q (dicts: link, kind, pose, sizes).
+        """
+    def fingertip_center(self, q: typing.Any, finger: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        World centre (3,) of a finger's fingertip sphere.
+        """
+    def fingertip_ik(self, finger: typing.Any, contact_point: typing.Any, normal: typing.Any, q0: typing.Any = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Joint angles (n_joints,) that put the finger's fingertip sphere on contact_point with the
+        given inward normal (the sphere's centre at contact_point - r * normal), within the joint
+        limits; the other fingers keep q0 (default: the middle of the ranges). Raises ValueError
+        when the point is unreachable.
+        """
+    def hand_jacobian(self, q: typing.Any, fingers: typing.Any, points: typing.Any, normals: typing.Any, models: typing.Any = ContactModel.HARD_FINGER) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Hand Jacobian J (l, n_joints) in the contact frames of grasp_matrix(): J qdot = v_s for
+        contacts of `fingers` at world `points` (m, 3) with inward `normals` (m, 3).
+        """
+    def link_pose(self, q: typing.Any, link: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        World pose (4, 4) of a link (name or index).
+        """
+    def mid_range(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The middle of every joint's range.
+        """
+    def point_jacobian(self, q: typing.Any, link: typing.Any, point: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        World-frame Jacobian (3, n_joints) of a point given in the link's own frame.
+        """
+    def point_position(self, q: typing.Any, link: typing.Any, point: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        World position (3,) of a point given in the link's own frame.
+        """
+    @property
+    def arm_effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n_arm_joints,) N or N m.
+        """
+    @property
+    def arm_joint_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (n_arm_joints, 2): lower, upper (m or rad).
+        """
+    @property
+    def arm_joint_names(self) -> list[str]:
+        """
+        The arm's joints, root to palm (the order of arm_q).
+        """
+    @property
+    def arm_joint_types(self) -> list[str]:
+        ...
+    @property
+    def arm_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The arm's coordinates (n_arm_joints,): every kinematic function uses them (home: 0).
+        Setting a value outside the limits raises ValueError.
+        """
+    @arm_q.setter
+    def arm_q(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def arm_velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n_arm_joints,) m/s or rad/s.
+        """
+    @property
+    def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n_joints,) N m.
+        """
+    @property
+    def finger_joints(self) -> list[list[int]]:
+        """
+        Per finger, the indices of its joints in q.
+        """
+    @property
+    def finger_names(self) -> list[str]:
+        ...
+    @property
+    def fingertip_links(self) -> list[str]:
+        ...
+    @property
+    def fingertip_radii(self) -> list[float]:
+        ...
+    @property
+    def joint_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (n_joints, 2): lower, upper (rad).
+        """
+    @property
+    def joint_names(self) -> list[str]:
+        ...
+    @property
+    def link_names(self) -> list[str]:
+        ...
+    @property
+    def n_arm_joints(self) -> int:
+        """
+        Arm joints (0 for a hand alone).
+        """
+    @property
+    def n_fingers(self) -> int:
+        ...
+    @property
+    def n_joints(self) -> int:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def palm_link(self) -> str:
+        """
+        The link where the fingers branch; the arm ends there.
+        """
+    @property
+    def total_mass(self) -> float:
+        """
+        kg.
+        """
+    @property
+    def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n_joints,) rad/s.
+        """
+class ArmHand(Hand):
+    """
+    A hand on an arm (seed 001, section 4): the Hand interface (q = the finger
+    joints) plus the arm's joints root -> palm, whose coordinates arm_q every
+    kinematic function uses. ArmHand.default() is the NDA Hand on its catching
+    stage (docs/nda_arm.md).
+    """
+    @staticmethod
+    def default() -> ArmHand:
+        """
+        The NDA Hand on its catching stage: nda_arm.urdf composed with nda_hand.urdf
+            (arm joints arm_y, arm_z (prismatic, m) and arm_roll (rad); docs/nda_arm.md).
+        """
+    @staticmethod
+    def from_urdf(path: str, hand_path: typing.Any = None) -> ArmHand:
+        """
+        Load from one URDF of arm and hand, or from an arm URDF whose last fixed joint's child is
+        the root link of the hand URDF `hand_path` (the two are composed). Raises ValueError.
+        """
+    @staticmethod
+    def from_urdf_string(xml: str, hand_xml: typing.Any = None) -> ArmHand:
+        """
+        As from_urdf, from URDF text.
+        """
+    def __repr__(self) -> str:
+        ...
+class PlannerOptions:
+    """
+    Options of plan_catch_grasps (see ndacatch.planning).
+    """
+    model: ContactModel
+    def __init__(self) -> None:
+        ...
+    @property
+    def ball_radius(self) -> float:
+        ...
+    @ball_radius.setter
+    def ball_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ball_speed_x(self) -> float:
+        ...
+    @ball_speed_x.setter
+    def ball_speed_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_evaluations(self) -> int:
+        ...
+    @max_evaluations.setter
+    def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_clearance(self) -> float:
+        ...
+    @min_clearance.setter
+    def min_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def offset_limit_deg(self) -> float:
+        ...
+    @offset_limit_deg.setter
+    def offset_limit_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def primary_angles_deg(self) -> list[float]:
+        ...
+    @primary_angles_deg.setter
+    def primary_angles_deg(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def standby_open_deg(self) -> float:
+        ...
+    @standby_open_deg.setter
+    def standby_open_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x2(self) -> float:
+        ...
+    @x2.setter
+    def x2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def x_c(self) -> float:
+        ...
+    @x_c.setter
+    def x_c(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y_c(self) -> float:
+        ...
+    @y_c.setter
+    def y_c(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def y_extra(self) -> list[float]:
+        ...
+    @y_extra.setter
+    def y_extra(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def z_c(self) -> list[float]:
+        ...
+    @z_c.setter
+    def z_c(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+class _CatchCandidate:
+    @property
+    def ball_center(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def clearance(self) -> float:
+        ...
+    @property
+    def contact_normals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, n]"]:
+        ...
+    @property
+    def contact_points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, n]"]:
+        ...
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def feasible(self) -> bool:
+        ...
+    @property
+    def offsets_deg(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def primary_feasible(self) -> bool:
+        ...
+    @property
+    def q_goal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def reason(self) -> str:
+        ...
+    @property
+    def sigma(self) -> float:
+        ...
+    @property
+    def sigma_primary(self) -> float:
+        ...
+    @property
+    def y_c(self) -> float:
+        ...
+    @property
+    def z_c(self) -> float:
+        ...
+class _CatchPlan:
+    @property
+    def candidates(self) -> list[_CatchCandidate]:
+        ...
+    @property
+    def dt_max(self) -> float:
+        ...
+    @property
+    def options(self) -> PlannerOptions:
+        ...
+    @property
+    def q_standby(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def transition_times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def x1(self) -> float:
+        ...
+    @property
+    def x2(self) -> float:
+        ...
+    @property
+    def x3(self) -> float:
+        ...
+class WorldContact:
+    """
+    One contact of the ball with the hand, the table or the backdrop.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def body(self) -> str:
+        """
+        'table', 'backdrop' or the hand link's name.
+        """
+    @property
+    def depth(self) -> float:
+        """
+        Penetration depth (m).
+        """
+    @property
+    def finger(self) -> int:
+        """
+        Finger index of that link (-1: palm or not the hand).
+        """
+    @property
+    def link(self) -> int:
+        """
+        Hand link index (-1: not the hand).
+        """
+    @property
+    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Unit normal from the other body into the ball.
+        """
+    @property
+    def normal_force(self) -> float:
+        """
+        Normal force of the last step (N).
+        """
+    @property
+    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Contact point on the ball (world, m).
+        """
+class World:
+    """
+    The 1 kHz Bullet world: table, backdrop, a 62 mm rubber ball released from a stand, and the
+    hand as a fixed-base multibody built from the hand model, position servoed within its
+    URDF torque and velocity limits. Keyword options: ball_radius, ball_mass, ball_restitution,
+    ball_friction, ball_rolling_friction, ball_spinning_friction, table_top_z, table_restitution,
+    table_friction, release_position, release_velocity, release_spin, dt, gravity, q_initial,
+    servo_bandwidth_hz, servo_damping_ratio, joint1_acceleration, flexion_acceleration.
+    """
+    def __init__(self, hand: typing.Any = None, **kwargs) -> None:
+        ...
+    def contacts(self) -> list[WorldContact]:
+        """
+        Every contact of the ball now.
+        """
+    def reset(self) -> None:
+        """
+        Back to t = 0: the ball on its stand, the hand at q_initial.
+        """
+    def set_arm_state(self, arm_q: typing.Any) -> None:
+        """
+        Teleport the arm to arm_q, at rest (ValueError outside the limits).
+        """
+    def set_arm_targets(self, arm_q: typing.Any) -> None:
+        """
+        Arm targets, reached within the velocity and acceleration limits (clamped to the range).
+        """
+    def set_ball(self, position: typing.Any, velocity: typing.Any, spin: typing.Any = (0.0, 0.0, 0.0)) -> None:
+        """
+        Place the ball with a velocity (m/s) and spin (rad/s).
+        """
+    def set_hand_state(self, q: typing.Any) -> None:
+        """
+        Teleport the hand to q, at rest.
+        """
+    def set_joint_targets(self, q: typing.Any) -> None:
+        """
+        Joint targets (rad), reached along a reference within the velocity and acceleration limits.
+        """
+    def step(self, n: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        Advance n ticks of dt (default 1 ms), one Bullet step each.
+        """
+    @property
+    def arm_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Arm joint positions (m or rad; empty for a hand alone).
+        """
+    @property
+    def arm_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Arm joint velocities (m/s or rad/s).
+        """
+    @property
+    def arm_targets(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def ball_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def ball_radius(self) -> float:
+        ...
+    @property
+    def ball_spin(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def ball_velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+    @property
+    def hand(self) -> Hand:
+        ...
+    @property
+    def joint_targets(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Joint positions (rad).
+        """
+    @property
+    def q_reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The rate-limited reference the servos follow.
+        """
+    @property
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Joint velocities (rad/s).
+        """
+    @property
+    def steps(self) -> int:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        Simulated time (s).
+        """
+class Camera:
+    """
+    Pinhole camera. Camera frame: x right, y down, z forward (optical axis). Pixel (i, j)
+    covers [i, i+1) x [j, j+1) in (u, v); its centre is (i + 0.5, j + 0.5). pose is the
+    camera frame in the world (4 x 4). Camera() is the seed's 1 kHz camera: 256 x 256
+    gray, 1 m in front of the flight plane y = 0 on the -y side, world +x to the right
+    of the image, +z up; it sees x in [-0.09, 0.64] and z in [-0.43, 0.29] m at y = 0.
+    """
+    @staticmethod
+    def camcorder() -> Camera:
+        """
+        A 480 x 360 RGB camera viewing hand, table and flight obliquely from the front right.
+        """
+    @staticmethod
+    def high_speed(width: typing.SupportsInt | typing.SupportsIndex = 256, height: typing.SupportsInt | typing.SupportsIndex = 256) -> Camera:
+        """
+        The seed's 1 kHz camera (same as Camera()), at any resolution with the same view.
+        """
+    @staticmethod
+    def look_at(eye: typing.Any, target: typing.Any, up: typing.Any = ..., width: typing.SupportsInt | typing.SupportsIndex = 256, height: typing.SupportsInt | typing.SupportsIndex = 256, fov_y: typing.SupportsFloat | typing.SupportsIndex = 0.6981317007977318, color: bool = False) -> Camera:
+        """
+        A camera at eye looking at target with up up in the image; fov_y: full vertical field
+        of view (rad); square pixels, principal point at the image centre.
+        """
+    def __init__(self, *, fx: typing.Any = None, fy: typing.Any = None, cx: typing.Any = None, cy: typing.Any = None, width: typing.Any = None, height: typing.Any = None, pose: typing.Any = None, color: typing.Any = None) -> None:
+        """
+        The default high-speed camera, with any of the given keywords replacing its values
+        (fx, fy, cx, cy in px; width, height; pose 4 x 4 camera -> world; color: RGB images).
+        """
+    def __repr__(self) -> str:
+        ...
+    def in_front(self, points: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
+        """
+        Whether each world point (N, 3) is in front of the camera (N,).
+        """
+    def project(self, points: typing.Any) -> typing.Any:
+        """
+        Pixel coordinates (N, 2) [u, v] of world points (N, 3) (a single (3,) point gives (2,)).
+        Points not in front of the camera give NaN: see in_front().
+        """
+    def ray(self, u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+        """
+        (origin, unit direction) in the world of the ray through pixel (u, v).
+        """
+    def render(self, world, noise_std: float = 0.0, seed: int = 0):
+        """
+        The image this camera sees of a World now (H x W uint8, H x W x 3 for colour).
+        """
+    def sphere_image(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        The analytic image of a sphere: the ellipse (p - center)^T shape (p - center) <= 1 in px,
+        its area, and center_image, the projection of the sphere's centre (they differ off axis).
+        valid is False unless the sphere is entirely in front of the camera.
+        """
+    @property
+    def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        Intrinsic matrix (3, 3).
+        """
+    @property
+    def channels(self) -> int:
+        ...
+    @property
+    def color(self) -> bool:
+        """
+        True for RGB images.
+        """
+    @property
+    def cx(self) -> float:
+        ...
+    @property
+    def cy(self) -> float:
+        ...
+    @property
+    def fx(self) -> float:
+        ...
+    @property
+    def fy(self) -> float:
+        ...
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def pose(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        Camera frame in the world (4, 4).
+        """
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Camera centre in the world (3,).
+        """
+    @property
+    def width(self) -> int:
+        ...
+class Scene:
+    """
+    World-frame primitives for render(): spheres, capsules, boxes. Colours are a gray
+    level or an RGB triple in [0, 255]. Primitives marked dynamic are re-cast every frame
+    by a Renderer; the others are cached (table, backdrop, a hand that does not move).
+    """
+    @staticmethod
+    def from_dict(d: dict) -> Scene:
+        """
+        A scene from {'background', 'light_direction', 'ambient', 'spheres': [{'center',
+        'radius', 'color', 'id', 'dynamic', 'velocity'}], 'capsules': [{'a', 'b', 'radius', ...}],
+        'boxes': [{'pose' (4 x 4), 'size' (full extents), ...}]}. Unknown keys raise ValueError.
+        """
+    def __init__(self, background: typing.Any = 20, light_direction: typing.Any = None, ambient: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+        """
+        An empty scene. light_direction: towards the light (world, default (0, -1, 1)/sqrt 2);
+        shade = ambient + (1 - ambient) max(0, n . light_direction).
+        """
+    def __repr__(self) -> str:
+        ...
+    def add_box(self, pose: typing.Any, size: typing.Any, color: typing.Any = 128, id: typing.SupportsInt | typing.SupportsIndex = 0, dynamic: bool = False) -> None:
+        """
+        Add a box: pose (4 x 4) of its centre and axes, size (full extents).
+        """
+    def add_capsule(self, a: typing.Any, b: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, color: typing.Any = 128, id: typing.SupportsInt | typing.SupportsIndex = 0, dynamic: bool = False) -> None:
+        """
+        Add a capsule: points within radius of segment a-b.
+        """
+    def add_sphere(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex = 0.031, color: typing.Any = 255, id: typing.SupportsInt | typing.SupportsIndex = 0, dynamic: bool = False, velocity: typing.Any = None) -> None:
+        """
+        Add a sphere (m); velocity (m/s) is used for exposure blur.
+        """
+    def move_sphere(self, index: typing.SupportsInt | typing.SupportsIndex, center: typing.Any, velocity: typing.Any = None) -> None:
+        """
+        Move sphere `index` (e.g. the ball, each frame).
+        """
+    @property
+    def ambient(self) -> float:
+        ...
+    @ambient.setter
+    def ambient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def background(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @background.setter
+    def background(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def light_direction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @light_direction.setter
+    def light_direction(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def n_boxes(self) -> int:
+        ...
+    @property
+    def n_capsules(self) -> int:
+        ...
+    @property
+    def n_spheres(self) -> int:
+        ...
+class Renderer:
+    """
+    A renderer for a sequence of frames: caches the static primitives (rendered again
+    only when they change) and owns a noise generator seeded once.
+    """
+    def __init__(self, camera: Camera, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        """
+        Renderer for camera; noise drawn from a generator seeded with seed.
+        """
+    def render(self, scene: typing.Any, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.0, exposure: typing.SupportsFloat | typing.SupportsIndex = 0.0, subframes: typing.SupportsInt | typing.SupportsIndex = 4) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        Render the next frame (as ndacatch.render; the noise continues the generator's stream).
+        """
+    @property
+    def camera(self) -> Camera:
+        ...
+    @property
+    def static_renders(self) -> int:
+        """
+        How many times the static layer was rendered.
+        """
+class BallMeasurement:
+    """
+    One tracker result: found, state ('lost', 'acquired', 'tracking'), reason when
+    lost ('not_found', 'occluded', 'out_of_view', 'misshapen', 'off_plane'), u, v (image
+    of the ball's centre, NaN when lost), blob_u, blob_v (raw centroid), confidence in
+    [0, 1], area and expected_area (px), world ((3,) on the plane, None when lost).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def area(self) -> float:
+        ...
+    @property
+    def blob_u(self) -> float:
+        ...
+    @property
+    def blob_v(self) -> float:
+        ...
+    @property
+    def confidence(self) -> float:
+        ...
+    @property
+    def expected_area(self) -> float:
+        ...
+    @property
+    def found(self) -> bool:
+        ...
+    @property
+    def reason(self) -> str:
+        ...
+    @property
+    def state(self) -> str:
+        ...
+    @property
+    def u(self) -> float:
+        ...
+    @property
+    def v(self) -> float:
+        ...
+    @property
+    def world(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] | None:
+        ...
+class BlobTracker:
+    """
+    Ball tracker for one camera: whole-frame acquisition (threshold + contours), then a
+    window around the constant-velocity prediction (threshold + moments). The blob must
+    match the ellipse the camera model predicts for a ball of ball_radius centred on the
+    plane (plane_point, plane_normal; default y = 0); else it is reported lost.
+    """
+    def __init__(self, camera: Camera, ball_radius: typing.SupportsFloat | typing.SupportsIndex = 0.031, *, threshold: typing.SupportsFloat | typing.SupportsIndex = 80.0, polarity: str = 'bright', plane_point: typing.Any = ..., plane_normal: typing.Any = ..., min_area_ratio: typing.SupportsFloat | typing.SupportsIndex = 0.85, max_area_ratio: typing.SupportsFloat | typing.SupportsIndex = 1.2, min_confidence: typing.SupportsFloat | typing.SupportsIndex = 0.5, window_margin: typing.SupportsInt | typing.SupportsIndex = 6, correct_bias: bool = True) -> None:
+        """
+        threshold: gray level between the background and the ball's darkest shade; polarity
+        'bright' (ball above it) or 'dark'. correct_bias: report the image of the ball's centre
+        rather than the (off-axis, slightly displaced) centroid of its elliptic image.
+        """
+    def reset(self) -> None:
+        """
+        Forget the track: the next update searches the whole frame.
+        """
+    def update(self, image: typing.Any) -> BallMeasurement:
+        """
+        Measure the ball in the next image (uint8, H x W or H x W x 3): a BallMeasurement.
+        """
+    @property
+    def camera(self) -> Camera:
+        ...
+    @property
+    def state(self) -> str:
+        ...
+class Scenario:
+    """
+    A catching scenario read from TOML (see python/ndacatch/data/scenarios/paper.toml).
+    """
+    def __repr__(self) -> str:
+        ...
+    def with_mode(self, mode: str) -> Scenario:
+        """
+        A copy in another mode ('paper', 'predictive' or 'arm').
+        """
+    @property
+    def arm_urdf(self) -> str:
+        """
+        Arm mode: the arm URDF (empty: the built-in catching stage).
+        """
+    @property
+    def ball_radius(self) -> float:
+        ...
+    @property
+    def camera(self) -> dict:
+        ...
+    @property
+    def control(self) -> dict:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def hand_urdf(self) -> str:
+        ...
+    @property
+    def lines(self) -> tuple[float, float, float]:
+        """
+        (x1, x2, x3) in m.
+        """
+    @property
+    def mode(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def perturbations(self) -> dict:
+        ...
+    @property
+    def planner(self) -> PlannerOptions:
+        """
+        PlannerOptions of the catching grasps in this mode (predictive adds the lateral rows).
+        """
+    @property
+    def release(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+        """
+        (position, velocity, spin) of the ball at t = 0.
+        """
+    @property
+    def table_top_z(self) -> float:
+        ...
+class TrialDraw:
+    """
+    What one trial drew from its seed (the scenario's perturbations).
+    """
+    def to_dict(self) -> dict:
+        ...
+    @property
+    def camera_noise_std(self) -> float:
+        ...
+    @property
+    def extra_latency(self) -> int:
+        ...
+    @property
+    def friction(self) -> float:
+        ...
+    @property
+    def lateral_velocity(self) -> float:
+        ...
+    @property
+    def release_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def restitution(self) -> float:
+        ...
+    @property
+    def speed_scale(self) -> float:
+        ...
+    @property
+    def spin_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+class TrialResult:
+    """
+    The result of one catching trial (see ndacatch.run_trial).
+    """
+    @property
+    def arm_limit_excess(self) -> float:
+        """
+        Largest excess of an arm joint beyond its position limit over the trial (m or rad).
+        """
+    @property
+    def arm_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        1 kHz log of the arm's coordinates (N, n_arm_joints).
+        """
+    @property
+    def arm_q_target(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def arm_speed_ratio(self) -> float:
+        """
+        Largest |arm joint velocity| / its velocity limit over the trial.
+        """
+    @property
+    def ball_measured(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        The tracker's estimate on y = 0 (NaN while lost).
+        """
+    @property
+    def ball_true(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        ...
+    @property
+    def candidate(self) -> int:
+        ...
+    @property
+    def candidate_line1(self) -> int:
+        ...
+    @property
+    def catch_point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def confidence(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def detail(self) -> str:
+        ...
+    @property
+    def draw(self) -> TrialDraw:
+        """
+        The perturbations this trial drew.
+        """
+    @property
+    def dropped_frames(self) -> int:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def fingers_holding(self) -> list[int]:
+        ...
+    @property
+    def lateral_deviation(self) -> float:
+        """
+        True y where the ball's free flight crosses line 3 (m), extrapolated from line 2.
+        """
+    @property
+    def outcome(self) -> str:
+        """
+        'caught', 'missed', 'bounced_off', 'dropped', 'late', 'lost_track' or 'out_of_reach'.
+        """
+    @property
+    def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        0 standby, 1 pre-shape, 2 catching, 3 holding.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def q_target(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def reach_error(self) -> float:
+        """
+        Arm mode: distance (m) of the chosen grasp from the predicted crossing at line 2.
+        """
+    @property
+    def seed(self) -> int:
+        ...
+    @property
+    def sigma_achieved(self) -> float:
+        ...
+    @property
+    def sigma_planned(self) -> float:
+        ...
+    @property
+    def stage_times_us(self) -> dict:
+        ...
+    @property
+    def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        1 kHz log: time (s).
+        """
+    @property
+    def t_arrival(self) -> float:
+        """
+        Arrival at line 3 predicted at line 2.
+        """
+    @property
+    def t_close(self) -> float:
+        ...
+    @property
+    def t_contact(self) -> float:
+        ...
+    @property
+    def t_line1(self) -> float:
+        ...
+    @property
+    def t_line2(self) -> float:
+        ...
+    @property
+    def z1(self) -> float:
+        ...
+    @property
+    def z2(self) -> float:
+        ...
+def _load_scenario_file(path: str) -> Scenario:
+    ...
+def _load_scenario_string(text: str, source: str = '<string>') -> Scenario:
+    ...
+def _plan_catch_grasps(hand: Hand, options: PlannerOptions) -> _CatchPlan:
+    """
+    The C++ planner; use ndacatch.plan_catch_grasps.
+    """
+def _run_trial(scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False) -> TrialResult:
+    ...
+def analyze_arm_hand(G: typing.Any, J_hand: typing.Any, J_arm: typing.Any, rtol: typing.Any = 1e-09) -> ArmHandAnalysis:
+    """
+    Analyse the hand alone (HO) and the arm + hand (AHO, J_AHO = [J_hand J_arm]) with the
+    same G, and decide seed 001's conditions (5.5), (6.2) and (6.3).
+    """
+def analyze_grasp(G: typing.Any, J: typing.Any, rtol: typing.Any = 1e-09) -> GraspAnalysis:
+    """
+    Grasp properties of G (n_v, l) and J (l, n_q).
+    
+    A singular value counts toward a rank when it exceeds rtol times the largest one.
+    Returns a GraspAnalysis: sufficient, indeterminate, defective, redundant,
+    motion_controllable, internal_forces_controllable, ranks, null-space dimensions and
+    orthonormal bases (null_G, null_Gt, null_J, null_Jt, uncontrollable_internal).
+    """
+def arm_hand_jacobian(J_hand: typing.Any, J_arm: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    J_AHO = [J_HO J_a] (seed 001, eq. 4.1): J_arm (l, n_qa) maps the arm's joint rates to
+    the same stacked contact velocities as J_hand (l, n_qs).
+    """
+def compose_urdf(arm_xml: str, hand_xml: str) -> str:
+    """
+    The URDF text of a hand on an arm: the hand's links and joints appended to the arm's robot.
+    """
+def contact_frame(normal: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+    """
+    Contact frame (3, 3) as columns [x, y, z]: x the unit inward normal (into the object),
+    y and z in the tangent plane, right-handed; the same normal always gives the same frame.
+    Raises ValueError for a zero, NaN or infinite normal.
+    """
+def contact_rows(model: typing.Any, planar: bool = False) -> int:
+    """
+    Rows of lambda_i / v_si for a contact model: 1, 3, 4 spatially; 1, 2, 3 in the plane.
+    """
+def draw_perturbations(scenario: Scenario, seed: typing.SupportsInt | typing.SupportsIndex) -> TrialDraw:
+    """
+    The perturbations trial `seed` of `scenario` draws.
+    """
+def grasp_matrix(points: typing.Any, normals: typing.Any, models: typing.Any, center: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Grasp matrix G (6, l) of a spatial grasp, with G^T v = v_s and G lambda = -psi.
+    
+    points, normals: (m, 3) world contact points and inward normals (into the object).
+    models: one ContactModel (or name) for all contacts, or one per contact.
+    center: (3,) the point whose twist v = [v; w] is the object velocity.
+    Columns are stacked contact by contact in each contact_frame(normal).
+    """
+def hand_jacobian(finger_jacobians: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Hand Jacobian J = diag(J_1, ..., J_m) (seed 001, eq. 2.6): J qdot = v_s, with J_i mapping
+    finger i's joint rates to its contact rows (in its contact frame).
+    """
+def line1_position(v_x: typing.SupportsFloat | typing.SupportsIndex, dt_max: typing.SupportsFloat | typing.SupportsIndex, x_c: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Seed 000 eq. (6): x1 = -v_x * dt_max + x_c.
+    """
+def manipulability(G: typing.Any, J: typing.Any, rtol: typing.Any = 1e-09) -> Manipulability:
+    """
+    Seed 000's manipulability of G (n_v, l) and J (l, n_q).
+    
+    With C = [C_V; C_theta] an orthonormal basis of N([G^T -J]), the object twists reachable
+    with |theta_dot| <= 1 form {C_V z : |C_theta z| <= 1}; its squared semi-axes are the
+    eigenvalues of Q = P^-T C_V^T C_V P^-1 (C_theta^T C_theta = P^T P), padded with zeros.
+    Returns eigenvalues (descending), sigma (the smallest) and axes. Independent of the basis C.
+    Raises ValueError when C_theta^T C_theta is singular (not kinematically identical).
+    """
+def planar_grasp_matrix(points: typing.Any, normals: typing.Any, models: typing.Any, center: typing.Any = (0.0, 0.0), rotation: bool = True) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Grasp matrix of a planar grasp in the x-y plane: (3, l) for v = [v_x, v_y, w_z], or
+    (2, l) with rotation=False (a translating object, as in seed 001's example).
+    
+    Contact frame: x the inward normal, y the normal turned +90 degrees. Rows per contact:
+    FRICTIONLESS 1, HARD_FINGER 2, SOFT_FINGER 3 (adds the moment about z).
+    """
+def render(camera: Camera, scene: typing.Any, noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, exposure: typing.SupportsFloat | typing.SupportsIndex = 0.0, subframes: typing.SupportsInt | typing.SupportsIndex = 4) -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    Render a Scene (or a dict, see Scene.from_dict) with the camera: uint8 array H x W (gray)
+    or H x W x 3 (RGB). noise_std: Gaussian sensor noise (gray levels) from a generator seeded
+    with seed (same seed, same image). exposure (s): blur moving spheres along their velocity
+    by averaging `subframes` sub-frame renders.
+    """
+def scene_at(scenario: Scenario, hand: Hand, q: typing.Any, ball: typing.Any, presentation: bool = False) -> Scene:
+    """
+    The render Scene of a scenario's world with the hand at q and the ball at `ball` (to redraw logs);
+    presentation=True uses lighter colours for pictures.
+    """
+def triangulate(camera_a: Camera, uv_a: typing.Any, camera_b: Camera, uv_b: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    World point (3,) seen at pixel uv_a by camera_a and uv_b by camera_b: the midpoint of the
+    shortest segment between the two rays. ValueError for (nearly) parallel rays, rays meeting
+    behind a camera, or non-finite input.
+    """
+def world_scene(world: World) -> Scene:
+    """
+    The render Scene of a World now (ball bright, hand, table and backdrop dark).
+    """
+DEFAULT_RTOL: float = 1e-09
+__version__: str = '0.1.0'
