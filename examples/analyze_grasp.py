@@ -22,24 +22,26 @@ def show(name: str, a: np.ndarray) -> None:
 def main() -> None:
     """Analyse seed 001's example grasp and print every step."""
     ex = nc.examples.seed001_two_finger()
+    J_arm = ex.J_arm
+    assert J_arm is not None  # seed 001's example carries its one-joint arm
     print(ex.description)
     show("G", ex.G)
     show("J (hand)", ex.J_hand)
-    show("J_a (arm)", ex.J_arm)
+    show("J_a (arm)", J_arm)
 
     hand = nc.analyze_grasp(ex.G, ex.J_hand)
     print("hand + object:", ", ".join(f"{k} {v}" for k, v in hand.to_dict().items()))
 
-    aho = nc.analyze_arm_hand(ex.G, ex.J_hand, ex.J_arm)
+    aho = nc.analyze_arm_hand(ex.G, ex.J_hand, J_arm)
     print(f"arm + hand: defective {aho.arm_hand.defective}, redundant {aho.arm_hand.redundant}, "
           f"motion controllable {aho.arm_hand.motion_controllable}, "
           f"condition (5.5) holds {aho.condition_5_5}")
 
-    for name, J in (("hand", ex.J_hand), ("arm + hand", np.hstack([ex.J_hand, ex.J_arm]))):
+    for name, J in (("hand", ex.J_hand), ("arm + hand", np.hstack([ex.J_hand, J_arm]))):
         m = nc.manipulability(ex.G, J)
         print(f"manipulability ({name}): sigma = {m.sigma:.6g}, eigenvalues {np.round(m.eigenvalues, 6)}")
     print()
-    print(nc.grasp.format_report(nc.grasp.grasp_report(ex.G, ex.J_hand, ex.J_arm), "The full report"))
+    print(nc.grasp.format_report(nc.grasp.grasp_report(ex.G, ex.J_hand, J_arm), "The full report"))
 
 
 if __name__ == "__main__":

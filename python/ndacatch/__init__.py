@@ -5,6 +5,12 @@ arm + hand conditions; seed 000: the manipulability measure) is C++; this packag
 it with numpy arrays in and out. Conventions: twist [v; w], wrench [f; tau], contact frame
 x-axis along the inward normal, contact blocks stacked contact by contact, G^T v = v_s,
 J qdot = v_s, J_AHO = [J_HO J_a].
+
+The subpackages follow the C++ layers: `grasp` (the analysis, worked examples, reports),
+`planning` (catching grasps for the hand and for the arm + hand), `catching` (scenarios, one
+trial, its summary and pictures), `campaign` (many trials: runner, records, statistics,
+report) and `cli` (the `ndacatch` and `ndacatch-run` commands); `_core` is the C++ module
+(typed in _core.pyi), `data` the URDFs and scenarios.
 """
 
 from ndacatch._core import (

@@ -14,12 +14,13 @@ from ndacatch.planning.arm_planning import (
     centering_arm_q,
     plan_arm_hand_grasp,
 )
-from ndacatch.planning.catch_grasps import Candidate, Plan, contact_model, plan_catch_grasps
+from ndacatch.planning.catch_grasps import SEED_X1, Candidate, Plan, contact_model, plan_catch_grasps
 
 __all__ = [
     "ArmHandGrasp",
     "Candidate",
     "Plan",
+    "SEED_X1",
     "analyze_planned_grasp",
     "arm_planning",
     "centering_arm_q",
