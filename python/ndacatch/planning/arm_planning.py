@@ -134,6 +134,8 @@ def _checked_arguments(arm_hand, ball_center, require, objective, max_evaluation
         raise ValueError(f"ball_center must be 3 finite real numbers: {err}") from None
     if ball.shape != (3,) or not np.all(np.isfinite(ball)):
         raise ValueError(f"ball_center must be 3 finite numbers, got shape {ball.shape}")
+    if np.any(np.abs(ball) > 10):  # the planner's bound on x_c, y_c, z_c, named here by the argument given
+        raise ValueError(f"ball_center must be within 10 m in each coordinate, got {ball.tolist()}")
     if isinstance(require, (str, bytes)) or not isinstance(require, (list, tuple)) or \
             not all(isinstance(p, str) for p in require):
         raise TypeError("require must be a list of property names")
