@@ -68,7 +68,7 @@ if(NDACATCH_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE ndacatch_parsers)
   target_compile_definitions(_core PRIVATE NDACATCH_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION ndacatch COMPONENT python)
-  install(TARGETS ndacatch_bench_core ndacatch_bench_vision ndacatch_run RUNTIME DESTINATION ndacatch/bin COMPONENT python)
+  install(TARGETS ndacatch_run RUNTIME DESTINATION ndacatch/bin COMPONENT python)
 endif()
 
 include(cmake/install.cmake)

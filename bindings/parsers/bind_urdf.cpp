@@ -17,6 +17,11 @@ struct ArmHandModel : HandModel {
   }
 };
 
+// A URDF that ships with the package (ndacatch.data), by its attribute name there.
+std::string shipped_urdf(const char* name) {
+  return py::str(py::module_::import("ndacatch.data").attr(name)).cast<std::string>();
+}
+
 }  // namespace
 
 void init_urdf(py::module_& m) {
@@ -24,7 +29,10 @@ void init_urdf(py::module_& m) {
       .def_static("from_urdf", &load_hand_urdf_file, py::arg("path"),
                   "Load a hand from a URDF file. Raises ValueError naming what is wrong with it.")
       .def_static("from_urdf_string", &load_hand_urdf_string, py::arg("xml"),
-                  "Load a hand from URDF text.");
+                  "Load a hand from URDF text.")
+      .def_static(
+          "nda", [] { return load_hand_urdf_file(shipped_urdf("NDA_HAND_URDF")); },
+          "The NDA Hand of seed 000 (python/ndacatch/data/nda_hand.urdf).");
 
   py::class_<ArmHandModel, HandModel>(m, "ArmHand",
                                       "A hand on an arm (seed 001, section 4): the Hand interface (q = the finger\n"
@@ -41,6 +49,11 @@ void init_urdf(py::module_& m) {
           py::arg("path"), py::arg("hand_path") = py::none(),
           "Load from one URDF of arm and hand, or from an arm URDF whose last fixed joint's child is\n"
           "the root link of the hand URDF `hand_path` (the two are composed). Raises ValueError.")
+      .def_static(
+          "default",
+          [] { return ArmHandModel(load_arm_hand_urdf_files(shipped_urdf("NDA_ARM_URDF"), shipped_urdf("NDA_HAND_URDF"))); },
+          "The NDA Hand on its catching stage: nda_arm.urdf composed with nda_hand.urdf (arm joints arm_y,\n"
+          "arm_z (prismatic, m) and arm_roll (rad); docs/nda_arm.md).")
       .def_static(
           "from_urdf_string",
           [](const std::string& xml, const py::object& hand_xml) {

@@ -7,6 +7,7 @@
 #include "ndacatch/trial/trial.hpp"
 #include "ndacatch/sim/world.hpp"
 #include "ndacatch/trial/world_scene.hpp"
+#include "vision/vision_args.hpp"
 
 namespace py = pybind11;
 using namespace ndacatch;
@@ -99,6 +100,16 @@ void init_trial(py::module_& m) {
         d["control"] = r.times.control;
         return d;
       }, "Per-tick durations (us) of each stage, when run with time_stages=True.");
+
+  // Camera (vision) meets a World's scene (trial) here, so the method is added to the class now.
+  py::object camera = m.attr("Camera");
+  camera.attr("render") = py::cpp_function(
+      [](const Camera& c, const World& w, double noise_std, std::uint64_t seed) {
+        return py_vision::render_image(
+            c, make_scene(w.hand(), w.q(), w.ball_position(), w.ball_velocity(), w.options()), noise_std, seed);
+      },
+      py::name("render"), py::is_method(camera), py::arg("world"), py::arg("noise_std") = 0.0, py::arg("seed") = 0,
+      "The image this camera sees of a World now (H x W uint8, H x W x 3 for colour).");
 
   m.def(
       "world_scene",

@@ -40,6 +40,21 @@ RenderOptions options(double noise_std, double exposure, int subframes, std::mt1
   return o;
 }
 
+}  // namespace
+
+py::array_t<std::uint8_t> ndacatch::py_vision::render_image(const Camera& camera, const Scene& scene, double noise_std,
+                                                            std::uint64_t seed, double exposure, int subframes) {
+  auto buf = render_buffer(camera);
+  std::mt19937_64 rng(seed);
+  {
+    py::gil_scoped_release nogil;
+    render(camera, scene, buf->data(), buf->size(), options(noise_std, exposure, subframes, &rng));
+  }
+  return as_array(camera, std::move(buf));
+}
+
+namespace {
+
 void add_sphere(Scene& s, const py::handle& center, double radius, const py::handle& color, int id, bool dynamic,
                 const py::handle& velocity) {
   Sphere p;
@@ -200,14 +215,7 @@ void init_render(py::module_& m) {
       "render",
       [](const Camera& camera, const py::handle& scene, double noise_std, std::uint64_t seed, double exposure,
          int subframes) {
-        const Scene s = scene_arg(scene);
-        auto buf = render_buffer(camera);
-        std::mt19937_64 rng(seed);
-        {
-          py::gil_scoped_release nogil;
-          render(camera, s, buf->data(), buf->size(), options(noise_std, exposure, subframes, &rng));
-        }
-        return as_array(camera, std::move(buf));
+        return render_image(camera, scene_arg(scene), noise_std, seed, exposure, subframes);
       },
       py::arg("camera"), py::arg("scene"), py::arg("noise_std") = 0.0, py::arg("seed") = 0, py::arg("exposure") = 0.0,
       py::arg("subframes") = 4,

@@ -1,10 +1,15 @@
-// Python arguments of the vision bindings: 3-vectors, 4 x 4 poses, colours.
+// Python arguments of the vision bindings (3-vectors, 4 x 4 poses, colours) and the one
+// render-to-numpy path that ndacatch.render and Camera.render share.
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
+
+#include "ndacatch/vision/render.hpp"
 
 namespace ndacatch::py_vision {
 
@@ -17,5 +22,10 @@ Eigen::Isometry3d pose_arg(const py::handle& h, const char* name);
 
 // A gray level (one number) or an RGB triple, each in [0, 255].
 Eigen::Vector3d color_arg(const py::handle& h, const char* name);
+
+// The image of a scene (H x W uint8, H x W x 3 for colour), rendered without the GIL;
+// noise from a generator seeded with `seed`.
+py::array_t<std::uint8_t> render_image(const Camera& camera, const Scene& scene, double noise_std, std::uint64_t seed,
+                                       double exposure = 0.0, int subframes = 4);
 
 }  // namespace ndacatch::py_vision

@@ -5,6 +5,12 @@ arm + hand conditions; seed 000: the manipulability measure) is C++; this packag
 it with numpy arrays in and out. Conventions: twist [v; w], wrench [f; tau], contact frame
 x-axis along the inward normal, contact blocks stacked contact by contact, G^T v = v_s,
 J qdot = v_s, J_AHO = [J_HO J_a].
+
+The subpackages follow the C++ layers: `grasp` (the analysis, worked examples, reports),
+`planning` (catching grasps for the hand and for the arm + hand), `catching` (scenarios, one
+trial, its summary and pictures), `campaign` (many trials: runner, records, statistics,
+report) and `cli` (the `ndacatch` and `ndacatch-run` commands); `_core` is the C++ module
+(typed in _core.pyi), `data` the URDFs and scenarios.
 """
 
 from ndacatch._core import (
@@ -44,36 +50,11 @@ from ndacatch._core import (
     manipulability,
     planar_grasp_matrix,
 )
-from ndacatch import examples
 from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF
-from ndacatch.planning import Candidate, Plan, plan_catch_grasps
-from ndacatch.arm_planning import ArmHandGrasp, plan_arm_hand_grasp
+from ndacatch.grasp import examples, report
+from ndacatch.planning import ArmHandGrasp, Candidate, Plan, arm_planning, plan_arm_hand_grasp, plan_catch_grasps
 from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
 
-
-def _nda_hand() -> Hand:
-    """The NDA Hand of seed 000 (python/ndacatch/data/nda_hand.urdf)."""
-    return Hand.from_urdf(str(NDA_HAND_URDF))
-
-
-Hand.nda = staticmethod(_nda_hand)
-
-
-def _default_arm_hand() -> ArmHand:
-    """The NDA Hand on its catching stage: nda_arm.urdf composed with nda_hand.urdf
-    (arm joints arm_y, arm_z (prismatic, m) and arm_roll (rad); docs/nda_arm.md)."""
-    return ArmHand.from_urdf(str(NDA_ARM_URDF), str(NDA_HAND_URDF))
-
-
-ArmHand.default = staticmethod(_default_arm_hand)
-
-
-def _camera_render(self, world, noise_std: float = 0.0, seed: int = 0):
-    """The image this camera sees of a World now (H x W uint8, H x W x 3 for colour)."""
-    return render(self, world_scene(world), noise_std=noise_std, seed=seed)
-
-
-Camera.render = _camera_render
 
 __all__ = [
     "BallMeasurement",

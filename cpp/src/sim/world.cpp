@@ -94,7 +94,8 @@ constexpr double kMaxPosition = 100.0, kMaxSpeed = 100.0, kMaxSpin = 1e4, kMaxGr
 void validate(const WorldOptions& o, const std::string& key_prefix) {
   const auto key = [&](const char* k) { return key_prefix + k; };
   check::in_open_closed(o.ball.radius, 0.005, 0.2, key("ball.radius"), " m");
-  check::in_open_closed(o.ball.mass, 0.0, 10.0, key("ball.mass"), " kg");
+  // From a ping-pong ball's 2.7 g down to 1 g: far lighter balls give NaN within the 1 ms step.
+  check::in_closed(o.ball.mass, 1e-3, 10.0, key("ball.mass"), " kg");
   check::in_closed(o.ball.restitution, 0.0, 1.0, key("ball.restitution"));  // above 1 would create energy
   check::nonnegative(o.ball.friction, key("ball.friction"));
   check::nonnegative(o.ball.rolling_friction, key("ball.rolling_friction"));
@@ -119,10 +120,12 @@ void validate(const WorldOptions& o, const std::string& key_prefix) {
   check::positive(v.damping_ratio, key("servo.damping_ratio"));
   check::positive(v.arm_linear_acceleration, key("servo.arm_linear_acceleration"));
   check::positive(v.arm_angular_acceleration, key("servo.arm_angular_acceleration"));
-  // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
-  check::in_open_closed(v.bandwidth_hz, 0.0, 0.3 / (2.0 * M_PI * o.dt), key("servo.bandwidth_hz"),
+  check::in_open_closed(v.bandwidth_hz, 0.0, max_servo_bandwidth_hz(o.dt), key("servo.bandwidth_hz"),
                         " Hz (2 pi f dt <= 0.3)");
 }
+
+// Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
+double max_servo_bandwidth_hz(double dt) { return 0.3 / (2.0 * M_PI * dt); }
 
 // Everything Bullet, owned here and destroyed in reverse order.
 struct World::Bullet {

@@ -35,23 +35,12 @@ void validate(const Scenario& s) {
   if (c.preshape_open_deg < 0 || c.preshape_open_deg > 60) fail("control.preshape_open_deg", "must be in [0, 60]");
   if (c.squeeze_deg < 0 || c.squeeze_deg > 60) fail("control.squeeze_deg", "must be in [0, 60]");
   if (c.squeeze_delay < 0 || c.squeeze_delay > 0.1) fail("control.squeeze_delay", "must be in [0, 0.1] s");
-  const auto& b = s.world.ball;
-  if (!(b.radius > 0.005 && b.radius < 0.2)) fail("ball.radius", "must be in (0.005, 0.2) m");
-  if (!(b.mass > 0 && b.mass < 10)) fail("ball.mass", "must be in (0, 10) kg");
-  if (b.restitution < 0 || b.restitution > 1) fail("ball.restitution", "must be in [0, 1]");
-  if (s.world.table.restitution < 0 || s.world.table.restitution > 1) fail("table.restitution", "must be in [0, 1]");
-  if (b.friction < 0 || s.world.table.friction < 0) fail("friction", "must be >= 0");
-  // What the world would reject at the first trial, named here by key instead.
-  if (b.rolling_friction < 0) fail("ball.rolling_friction", "must be >= 0");
-  if (b.spinning_friction < 0) fail("ball.spinning_friction", "must be >= 0");
-  const auto& t = s.world.table;
-  if (!(t.x_max > t.x_min) || !(t.y_half > 0)) fail("table", "needs x_max > x_min and y_half > 0");
-  if (std::abs(t.top_z) > 100) fail("table.top_z", "must be within 100 m");
-  if (!(s.world.servo.bandwidth_hz > 0) || 2.0 * M_PI * s.world.servo.bandwidth_hz * s.world.dt > 0.3)
-    fail("control.servo_bandwidth_hz", "must be in (0, 0.3 / (2 pi dt)] Hz");
-  if (s.world.release.position.norm() > 100 || s.world.release.velocity.norm() > 100 ||
-      s.world.release.spin.norm() > 1e4)
-    fail("release", "position within 100 m, velocity within 100 m/s and spin within 1e4 rad/s");
+  // The TOML key of the servo bandwidth is the controller's; its limit is the world's.
+  const double bandwidth = s.world.servo.bandwidth_hz, max_bandwidth = max_servo_bandwidth_hz(s.world.dt);
+  if (!(bandwidth > 0 && bandwidth <= max_bandwidth))
+    fail("control.servo_bandwidth_hz", "must be in (0, " + std::to_string(max_bandwidth) + "] Hz (2 pi f dt <= 0.3)");
+  // Every other quantity of the world has one limit, the world's, named by its TOML key.
+  validate(s.world, "scenario: ");
   const Perturbations& P = s.perturbations;
   for (const auto& [v, name] : {std::pair{P.lateral_velocity_std, "lateral_velocity_std"},
                                 {P.lateral_velocity_max, "lateral_velocity_max"},
@@ -65,7 +54,7 @@ void validate(const Scenario& s) {
   if (P.dropped_frames < 0 || P.dropped_frames > 1) fail("perturbations.dropped_frames", "must be a probability");
   if (P.extra_latency_max < 0 || P.extra_latency_max > 100)
     fail("perturbations.extra_latency_max", "must be in [0, 100] ticks");
-  if (s.world.release.position.z() < s.world.table.top_z + b.radius)
+  if (s.world.release.position.z() < s.world.table.top_z + s.world.ball.radius)
     fail("release.position", "the ball starts inside the table");
 }
 

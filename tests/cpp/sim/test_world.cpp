@@ -181,7 +181,9 @@ TEST(World, ValidateNamesTheScenarioKey) {
   EXPECT_EQ(validation_error(o, "scenario: "), "scenario: ball.radius must be in (0.005, 0.2] m");
   o = WorldOptions{};
   o.ball.mass = 20;
-  EXPECT_EQ(validation_error(o), "ball.mass must be in (0, 10] kg");
+  EXPECT_EQ(validation_error(o), "ball.mass must be in [0.001, 10] kg");
+  o.ball.mass = 5e-324;  // a denormal mass made the ball's state NaN
+  EXPECT_EQ(validation_error(o), "ball.mass must be in [0.001, 10] kg");
   o = WorldOptions{};
   o.table.restitution = 1.5;
   EXPECT_EQ(validation_error(o, "world."), "world.table.restitution must be in [0, 1]");

@@ -82,6 +82,9 @@ struct WorldOptions {
 // servo.bandwidth_hz, ...), prefixed with key_prefix.
 void validate(const WorldOptions& options, const std::string& key_prefix = "");
 
+// The highest servo bandwidth the explicit PD law stays stable at with step dt.
+double max_servo_bandwidth_hz(double dt);
+
 struct WorldContact {
   std::string body;   // "table", "backdrop" or a hand link name (the ball is the other body)
   int link = -1;      // hand link index, -1 for table / backdrop
