@@ -57,10 +57,14 @@ Camera Camera::look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target
   if (!std::isfinite(fov_y) || fov_y < 1e-6 || fov_y >= M_PI)
     throw std::invalid_argument("fov_y must be in [1e-6, pi) rad, got " + std::to_string(fov_y));
   const Eigen::Vector3d forward = target - eye;
-  if (forward.norm() < 1e-12) throw std::invalid_argument("target must differ from eye");
-  const Eigen::Vector3d z = forward.normalized();
-  const Eigen::Vector3d right = z.cross(up);  // looking along z with `up` up, x = z x up is to the right
-  if (up.norm() < 1e-12 || right.norm() < 1e-9 * up.norm())
+  if (!forward.allFinite()) throw std::invalid_argument("target - eye must be finite");
+  if (forward.stableNorm() < 1e-12) throw std::invalid_argument("target must differ from eye");
+  // Only the directions matter: stable normalisation keeps a huge vector from overflowing its norm.
+  const double distance = forward.norm();
+  const Eigen::Vector3d z = std::isfinite(distance) ? Eigen::Vector3d(forward / distance) : forward.stableNormalized();
+  if (up.stableNorm() < 1e-12) throw std::invalid_argument("up must be non-zero and not parallel to the viewing direction");
+  const Eigen::Vector3d right = z.cross(up.stableNormalized());  // looking along z with `up` up, x = z x up is to the right
+  if (right.norm() < 1e-9)
     throw std::invalid_argument("up must be non-zero and not parallel to the viewing direction");
   const Eigen::Vector3d x = right.normalized();
   const Eigen::Vector3d y = z.cross(x);  // down

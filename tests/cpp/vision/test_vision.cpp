@@ -172,6 +172,15 @@ TEST(Camera, PixelConventionAndDefaultView) {
   }
 }
 
+TEST(Camera, OnlyTheDirectionOfUpMatters) {
+  const Eigen::Vector3d eye(0.3, -1.0, 0.1), target(0.3, 0.0, 0.0);
+  const Camera unit = Camera::look_at(eye, target, Eigen::Vector3d::UnitZ(), 64, 48, 0.7, false);
+  for (const double scale : {3.0, 1e154, 1e300}) {
+    const Camera c = Camera::look_at(eye, target, scale * Eigen::Vector3d::UnitZ(), 64, 48, 0.7, false);
+    EXPECT_TRUE(c.pose().isApprox(unit.pose(), 1e-15)) << "up scaled by " << scale;
+  }
+}
+
 TEST(Camera, BadInputThrows) {
   Eigen::Isometry3d bad = Eigen::Isometry3d::Identity();
   bad.translation().x() = NAN;
