@@ -9,6 +9,7 @@ set(NDACATCH_DATA ${PROJECT_SOURCE_DIR}/python/ndacatch/data)
 function(ndacatch_layer_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   add_executable(ndacatch_${layer}_tests ${sources})
+  target_include_directories(ndacatch_${layer}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # fixtures.hpp
   target_link_libraries(ndacatch_${layer}_tests PRIVATE ndacatch_${layer} ndacatch_parsers GTest::gtest_main)
   target_compile_options(ndacatch_${layer}_tests PRIVATE -Wall -Wextra)
   target_compile_definitions(ndacatch_${layer}_tests PRIVATE

@@ -10,14 +10,13 @@
 #include "ndacatch/kinematics/hand_model.hpp"
 #include "ndacatch/parsers/urdf.hpp"
 
+#include "fixtures.hpp"
+
 using namespace ndacatch;
+using ndacatch::test::nda;
+using ndacatch::test::message_of;
 
 namespace {
-
-const HandModel& nda() {
-  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
-  return hand;
-}
 
 Eigen::VectorXd random_q(const HandModel& h, std::mt19937& rng) {
   const Eigen::MatrixX2d L = h.joint_limits();
@@ -25,16 +24,6 @@ Eigen::VectorXd random_q(const HandModel& h, std::mt19937& rng) {
   for (int i = 0; i < h.n_joints(); ++i)
     q(i) = std::uniform_real_distribution<double>(L(i, 0), L(i, 1))(rng);
   return q;
-}
-
-template <class F>
-std::string message_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 }  // namespace

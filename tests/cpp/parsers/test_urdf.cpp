@@ -5,7 +5,10 @@
 
 #include "ndacatch/parsers/urdf.hpp"
 
+#include "fixtures.hpp"
+
 using namespace ndacatch;
+using ndacatch::test::message_of;
 
 namespace {
 
@@ -22,16 +25,6 @@ std::string tiny(const std::string& joint2_type = "revolute", const std::string&
   <joint name="j2" type=")" + joint2_type + R"("><parent link="a"/><child link="f_tip"/>
     <origin xyz="0.1 0 0"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 )" + extra + "</robot>";
-}
-
-template <class F>
-std::string message_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 // tiny() as an arm: the palm on a prismatic stage whose base is the root.

@@ -8,13 +8,12 @@
 #include "ndacatch/grasp/manipulability.hpp"
 #include "ndacatch/parsers/urdf.hpp"
 
+#include "fixtures.hpp"
+
 using namespace ndacatch;
+using ndacatch::test::nda;
 
 namespace {
-const HandModel& nda() {
-  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
-  return hand;
-}
 const CatchPlan& default_plan() {
   static const CatchPlan plan = plan_catch_grasps(nda(), PlannerOptions{});
   return plan;

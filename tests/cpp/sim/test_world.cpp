@@ -7,13 +7,12 @@
 #include "ndacatch/sim/table_bounce.hpp"
 #include "ndacatch/sim/world.hpp"
 
+#include "fixtures.hpp"
+
 using namespace ndacatch;
+using ndacatch::test::nda;
 
 namespace {
-const HandModel& nda() {
-  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
-  return hand;
-}
 // A world whose ball flies far from the hand and the table.
 WorldOptions open_air() {
   WorldOptions o;
@@ -203,7 +202,6 @@ TEST(World, ValidateNamesTheScenarioKey) {
   o.servo.damping_ratio = 0;
   EXPECT_EQ(validation_error(o), "servo.damping_ratio must be finite and > 0, got 0.000000");
 }
-
 
 // A solid sphere that lands sliding leaves rolling at 5/7 of its horizontal
 // speed when friction is high enough, and keeps it when friction is zero.

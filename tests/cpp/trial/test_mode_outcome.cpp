@@ -6,19 +6,10 @@
 #include "ndacatch/control/mode.hpp"
 #include "ndacatch/trial/outcome.hpp"
 
-using namespace ndacatch;
+#include "fixtures.hpp"
 
-namespace {
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
-}
-}  // namespace
+using namespace ndacatch;
+using ndacatch::test::message_of;
 
 TEST(Mode, StringsRoundTrip) {
   for (Mode m : {Mode::Paper, Mode::Predictive, Mode::Arm}) EXPECT_EQ(mode_from_string(to_string(m)), m);
@@ -31,7 +22,7 @@ TEST(Mode, StringsRoundTrip) {
 }
 
 TEST(Mode, BadStringsNameTheValueAndTheAllowedOnes) {
-  EXPECT_EQ(error_of([] { mode_from_string("magic"); }),
+  EXPECT_EQ(message_of([] { mode_from_string("magic"); }),
             "mode: must be \"paper\", \"predictive\" or \"arm\", got \"magic\"");
   EXPECT_THROW(mode_from_string("Paper"), std::invalid_argument);  // case matters, as in TOML
   EXPECT_THROW(mode_from_string(""), std::invalid_argument);
@@ -49,7 +40,7 @@ TEST(Outcome, StringsRoundTrip) {
 }
 
 TEST(Outcome, BadStringsNameTheValueAndTheAllowedOnes) {
-  EXPECT_EQ(error_of([] { outcome_from_string("won"); }),
+  EXPECT_EQ(message_of([] { outcome_from_string("won"); }),
             "outcome: must be \"caught\", \"missed\", \"bounced_off\", \"dropped\", \"late\", \"lost_track\" or "
             "\"out_of_reach\", got \"won\"");
   EXPECT_THROW(outcome_from_string("bounced off"), std::invalid_argument);

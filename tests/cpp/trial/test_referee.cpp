@@ -5,21 +5,14 @@
 #include "ndacatch/parsers/urdf.hpp"
 #include "ndacatch/trial/referee.hpp"
 
+#include "fixtures.hpp"
+
 using namespace ndacatch;
+using ndacatch::test::nda;
+using ndacatch::test::paper;
+using ndacatch::test::paper_plan;
 
 namespace {
-const HandModel& hand() {
-  static const HandModel h = load_hand_urdf_file(NDA_HAND_URDF);
-  return h;
-}
-const Scenario& paper() {
-  static const Scenario s = load_scenario_file(PAPER_TOML);
-  return s;
-}
-const CatchPlan& plan() {
-  static const CatchPlan p = plan_catch_grasps(hand(), planner_options(paper()));
-  return p;
-}
 
 WorldContact finger(int f) {
   WorldContact c;
@@ -36,16 +29,16 @@ WorldContact table() {
 
 // Constructed true states at the catch point, touching what `contacts` says.
 struct Scene {
-  Referee referee{paper(), hand(), plan()};
-  PhaseController controller{plan(), hand(), paper().control};
+  Referee referee{paper(), nda(), paper_plan()};
+  PhaseController controller{paper_plan(), nda(), paper().control};
   bool at(double t, const Eigen::Vector3d& ball, std::vector<WorldContact> contacts) {
     TrueState s;
     s.t = t;
     s.ball = ball;
     s.ball_velocity = Eigen::Vector3d(-2, 0, 0);
-    s.q = plan().q_standby;
+    s.q = paper_plan().q_standby;
     s.contacts = std::move(contacts);
-    s.hand = &hand();
+    s.hand = &nda();
     return referee.observe(s, controller);
   }
 };

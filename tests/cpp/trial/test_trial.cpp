@@ -8,21 +8,14 @@
 #include "ndacatch/trial/trial.hpp"
 #include "ndacatch/parsers/urdf.hpp"
 
+#include "fixtures.hpp"
+
 using namespace ndacatch;
+using ndacatch::test::nda;
+using ndacatch::test::paper;
+using ndacatch::test::paper_plan;
 
 namespace {
-const HandModel& nda() {
-  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
-  return hand;
-}
-const Scenario& paper() {
-  static const Scenario s = load_scenario_file(PAPER_TOML);
-  return s;
-}
-const CatchPlan& plan() {
-  static const CatchPlan p = plan_catch_grasps(nda(), planner_options(paper()));
-  return p;
-}
 std::string message(const std::string& toml) {
   try {
     load_scenario_string(toml);
@@ -71,7 +64,7 @@ TEST(Scenario, BadFilesAreClearErrors) {
 }
 
 TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
-  PhaseController c(plan(), nda(), paper().control);
+  PhaseController c(paper_plan(), nda(), paper().control);
   auto obs = [](double t, double x, double z) {
     BallObservation o;
     o.found = true;
@@ -82,7 +75,7 @@ TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
   double t = 0, x = 0.5;
   for (; x > 0.331; x -= 0.002, t += 1e-3) c.update(obs(t, x, -0.05));
   EXPECT_EQ(c.phase(), Phase::Standby);
-  EXPECT_EQ(c.targets(), plan().q_standby);
+  EXPECT_EQ(c.targets(), paper_plan().q_standby);
   c.update(obs(t, 0.3295, 0.0071));
   EXPECT_EQ(c.phase(), Phase::Preshape);
   EXPECT_NEAR(c.events().z1, 0.0071, 1e-12);
@@ -107,17 +100,17 @@ TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
 }
 
 TEST(Trial, DefaultScenarioIsCaughtWithThePlannedGrasp) {
-  const TrialResult r = run_trial(paper(), nda(), plan(), 1);
+  const TrialResult r = run_trial(paper(), nda(), paper_plan(), 1);
   EXPECT_EQ(r.outcome, Outcome::Caught) << r.detail;
   EXPECT_GE(r.candidate, 0);
   EXPECT_NEAR(r.sigma_achieved / r.sigma_planned, 1.0, 0.2);
-  const TrialResult again = run_trial(paper(), nda(), plan(), 1);
+  const TrialResult again = run_trial(paper(), nda(), paper_plan(), 1);
   EXPECT_EQ(again.outcome, r.outcome);
   EXPECT_EQ(again.log.q, r.log.q);
 }
 
 TEST(Trial, PhaseChangesFollowTheMeasuredCrossings) {
-  const TrialResult r = run_trial(paper(), nda(), plan(), 2);
+  const TrialResult r = run_trial(paper(), nda(), paper_plan(), 2);
   ASSERT_GT(r.log.t.size(), 10);
   // The first tick in pre-shape is the tick the measured x crossed line 1;
   // it happens exactly once.
@@ -136,15 +129,15 @@ TEST(Trial, PhaseChangesFollowTheMeasuredCrossings) {
 TEST(Trial, ConstructedFailuresAreClassified) {
   Scenario s = paper();
   s.world.release.velocity.y() = 0.06 / 0.45;  // about 60 mm out of the plane at the hand
-  EXPECT_EQ(run_trial(s, nda(), plan(), 3).outcome, Outcome::Missed);
+  EXPECT_EQ(run_trial(s, nda(), paper_plan(), 3).outcome, Outcome::Missed);
   s = paper();
   s.control.latency_ticks = 100;  // every command reaches the joints 0.1 s late: still at standby on arrival
-  EXPECT_EQ(run_trial(s, nda(), plan(), 4).outcome, Outcome::Late);
+  EXPECT_EQ(run_trial(s, nda(), paper_plan(), 4).outcome, Outcome::Late);
   s = paper();
   Occluder wall;  // an obstacle between the camera and the flight from x = 0.12 to 0.4 m
   wall.center = Eigen::Vector3d(0.26, -0.3, -0.1);
   wall.size = Eigen::Vector3d(0.28, 0.01, 0.5);
   s.camera.occluders.push_back(wall);
-  const TrialResult lost = run_trial(s, nda(), plan(), 5);
+  const TrialResult lost = run_trial(s, nda(), paper_plan(), 5);
   EXPECT_EQ(lost.outcome, Outcome::LostTrack) << lost.detail;
 }

@@ -1,0 +1,41 @@
+// What several C++ test files share: the shipped NDA Hand and paper.toml with
+// its catching plan, each loaded once, and the message of a rejected call.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "ndacatch/parsers/scenario_toml.hpp"
+#include "ndacatch/parsers/urdf.hpp"
+#include "ndacatch/planning/catch_planner.hpp"
+
+namespace ndacatch::test {
+
+inline const HandModel& nda() {
+  static const HandModel hand = load_hand_urdf_file(NDA_HAND_URDF);
+  return hand;
+}
+
+inline const Scenario& paper() {
+  static const Scenario scenario = load_scenario_file(PAPER_TOML);
+  return scenario;
+}
+
+// The plan paper.toml's trials use.
+inline const CatchPlan& paper_plan() {
+  static const CatchPlan plan = plan_catch_grasps(nda(), planner_options(paper()));
+  return plan;
+}
+
+// The what() of the std::invalid_argument that f throws, or "no error".
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace ndacatch::test
