@@ -17,7 +17,7 @@ One tick of `PybulletScene` is the equivalent of one ndacatch tick:
   from its log: the pybullet side has no controller of its own).
 
 pybullet and opencv-python-headless come with the `bench` extra
-(`pip install 'ndacatch[bench]'`); `missing()` says which is absent. Run through
+(`.venv/bin/pip install pybullet opencv-python-headless`); `missing()` says which is absent. Run through
 `python bench/run.py --suite sim`.
 """
 
@@ -42,10 +42,10 @@ def missing() -> str | None:
             absent.append({"pybullet": "pybullet", "cv2": "opencv-python-headless"}[name])
     if not absent:
         return None
-    return f"{' and '.join(absent)} not installed (pip install 'ndacatch[bench]')"
+    return f"{' and '.join(absent)} not installed (.venv/bin/pip install pybullet opencv-python-headless)"
 
 
-# WorldOptions' defaults (cpp/include/ndacatch/world.hpp), for keys a scenario file leaves out.
+# WorldOptions' defaults (cpp/include/ndacatch/sim/world.hpp), for keys a scenario file leaves out.
 DEFAULTS = {"ball": {"mass": 0.05, "restitution": 0.85, "friction": 0.9, "rolling_friction": 1e-4,
                      "spinning_friction": 1e-4},
             "table": {"restitution": 1.0, "friction": 0.9}}

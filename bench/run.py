@@ -6,7 +6,7 @@
 
 Suites: grasp (bench_grasp), sim (bench_compare, bench_pybullet), campaign and memory
 (bench_campaign), all. The C++ side of the grasp suite is build/py/ndacatch_bench_core; the
-pybullet side of sim needs the bench extra (`pip install -e '.[bench]'`). Figures, not
+pybullet side of sim needs the bench extra (`.venv/bin/pip install pybullet opencv-python-headless`). Figures, not
 pass/fail; the long-run memory test is bench/reliability.py.
 """
 
@@ -24,7 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
                                             "simulation against pybullet + OpenCV, campaign throughput, memory")
     p.add_argument("--suite", choices=["grasp", "sim", "campaign", "memory", "all"], default="grasp",
                    help="what to measure (default grasp; the pybullet side of sim needs the bench extra: "
-                        "pip install -e '.[bench]')")
+                        ".venv/bin/pip install pybullet opencv-python-headless)")
     p.add_argument("--out", help="write the tables to this .md file and the figures to the .json next to it")
     p.add_argument("--quick", action="store_true", help="a smoke run: campaigns up to 100 trials, one short "
                                                         "pybullet trial, fewer grasp calls")

@@ -1,5 +1,5 @@
 # The C++ library as an installed package, for programs built against it:
-#   cmake --install build/py --prefix PREFIX --component dev
+#   .venv/bin/cmake --install build/py --prefix PREFIX --component dev
 #   find_package(ndacatch CONFIG REQUIRED)   # with CMAKE_PREFIX_PATH=PREFIX
 #   target_link_libraries(app PRIVATE ndacatch::ndacatch_parsers)   # or any layer
 # The wheel takes only the "python" component (pyproject.toml install.components).

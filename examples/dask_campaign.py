@@ -6,7 +6,7 @@ Starts a cluster of two single-threaded worker processes bound to 127.0.0.1 (das
 off), runs the campaign on it through its scheduler address (what `ndacatch campaign
 --scheduler tcp://host:8786` does for a remote cluster), and prints the success rate. The
 records are the ones a local run with the same seed writes. Dask comes with the `dask` extra
-(`pip install -e '.[dask]'`).
+(`.venv/bin/pip install distributed`; the test extra has it).
 """
 
 import argparse

@@ -18,6 +18,7 @@ PYPROJECT = Path(__file__).resolve().parent.parent / "pyproject.toml"
 
 
 def requirements(kind: str, extras: list[str]) -> list[str]:
+    """The build requirements (kind "build") or the dependencies plus the named extras ("run")."""
     data = tomllib.loads(PYPROJECT.read_text())
     if kind == "build":
         return list(data["build-system"]["requires"])

@@ -61,9 +61,12 @@ pip=("$py" -m pip install -q --disable-pip-version-check)
 # Debian's older pybind11) live in the venv. Dependencies are installed with
 # isolation first: one that ships only an sdist then builds with the backend it
 # declares, not with the venv's old setuptools.
-mapfile -t build_reqs < <("$py" scripts/requirements.py build)
 extras=(); ((test_suite)) && extras+=(test)
-mapfile -t run_reqs < <("$py" scripts/requirements.py run "${extras[@]}")
+# Not `mapfile < <(...)`: a failure inside a process substitution would pass unseen.
+reqs=$("$py" scripts/requirements.py build) || exit 1
+mapfile -t build_reqs <<<"$reqs"
+reqs=$("$py" scripts/requirements.py run "${extras[@]}") || exit 1
+mapfile -t run_reqs <<<"$reqs"
 echo "setup: installing Python packages${extras:+ (with the ${extras[*]} extra)}"
 "${pip[@]}" "${build_reqs[@]}" "cmake>=3.20" ninja "${run_reqs[@]}"
 

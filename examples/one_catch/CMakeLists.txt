@@ -1,7 +1,7 @@
 # One catch in C++ against the installed ndacatch library:
-#   cmake --install build/py --prefix /tmp/nda --component dev
-#   cmake -S examples/one_catch -B /tmp/one_catch -DCMAKE_PREFIX_PATH=/tmp/nda
-#   cmake --build /tmp/one_catch && /tmp/one_catch/one_catch [SEED]
+#   .venv/bin/cmake --install build/py --prefix /tmp/nda --component dev
+#   .venv/bin/cmake -S examples/one_catch -B /tmp/one_catch -DCMAKE_PREFIX_PATH=/tmp/nda
+#   .venv/bin/cmake --build /tmp/one_catch && /tmp/one_catch/one_catch [SEED]
 cmake_minimum_required(VERSION 3.20)
 project(one_catch LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)

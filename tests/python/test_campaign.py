@@ -52,6 +52,19 @@ def test_records_summary_and_resume(tmp_path):
     assert again == recs  # and the same records
 
 
+def test_a_mode_given_as_an_enum_resumes_like_its_name(tmp_path):
+    import ndacatch as nc  # noqa: PLC0415
+
+    out = tmp_path / "m"
+    campaign.run_campaign(LATERAL, 2, 0, out, mode=nc.Mode.predictive, progress=False)
+    s = campaign.run_campaign(LATERAL, 3, 0, out, mode="predictive", progress=False)
+    recs = _records(out)
+    assert [(r["mode"], r["trial"]) for r in recs] == [("predictive", i) for i in range(3)]  # none run twice
+    assert s["trials"] == 3
+    campaign.run_campaign(LATERAL, 3, 0, out, mode=nc.Mode.predictive, progress=False)
+    assert len(_records(out)) == 3
+
+
 def test_same_records_from_1_and_2_workers_and_dask(tmp_path):
     campaign.run_campaign(LATERAL, 6, 7, tmp_path / "one", workers=1, progress=False)
     campaign.run_campaign(LATERAL, 6, 7, tmp_path / "two", workers=2, progress=False)

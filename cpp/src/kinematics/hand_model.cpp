@@ -29,18 +29,34 @@ int checked_rows(const std::vector<FingerContact>& contacts, int n_fingers) {
   return l;
 }
 
+// A movable joint's limits as the servos and the planner rely on them.
+void check_joint(const HandJoint& J, const HandLink& L) {
+  const std::string name = "hand description: joint '" + J.name + "'";
+  if (!(std::isfinite(J.lower) && std::isfinite(J.upper) && J.lower < J.upper))
+    throw std::invalid_argument(name + " needs finite limits with lower < upper");
+  if (!(std::isfinite(J.velocity) && J.velocity > 0 && std::isfinite(J.effort) && J.effort > 0))
+    throw std::invalid_argument(name + " needs positive, finite velocity and effort limits");
+  if (!(L.axis.allFinite() && std::abs(L.axis.norm() - 1.0) < 1e-9))
+    throw std::invalid_argument(name + ": the axis of link '" + L.name + "' must be a unit vector");
+}
+
 // The links have their root first and parents before children; each movable
-// joint belongs to one link.
-void check_description(const std::vector<HandLink>& links, std::size_t n_joints) {
+// joint belongs to exactly one link and has sound limits and a unit axis.
+void check_description(const std::vector<HandLink>& links, const std::vector<HandJoint>& joints) {
   if (links.empty()) throw std::invalid_argument("hand description has no links");
+  const int n_joints = static_cast<int>(joints.size());
   std::vector<int> owner(n_joints, -1);
   for (int l = 0; l < static_cast<int>(links.size()); ++l) {
     const HandLink& L = links[l];
     if (l == 0 ? L.parent != -1 : (L.parent < 0 || L.parent >= l))
       throw std::invalid_argument("hand description: link '" + L.name + "' must come after its parent, the root first");
-    if (L.joint < -1 || L.joint >= static_cast<int>(n_joints) || (L.joint >= 0 && owner[L.joint] >= 0))
+    if (L.joint < -1 || L.joint >= n_joints || (L.joint >= 0 && owner[L.joint] >= 0))
       throw std::invalid_argument("hand description: link '" + L.name + "' has an invalid joint index");
     if (L.joint >= 0) owner[L.joint] = l;
+  }
+  for (int j = 0; j < n_joints; ++j) {
+    if (owner[j] < 0) throw std::invalid_argument("hand description: joint '" + joints[j].name + "' belongs to no link");
+    check_joint(joints[j], links[owner[j]]);
   }
 }
 
@@ -81,7 +97,7 @@ std::vector<int> arm_path_of(const std::vector<HandLink>& links, const std::vect
 
 HandModel::HandModel(HandDescription description)
     : name_(std::move(description.name)), links_(std::move(description.links)) {
-  check_description(links_, description.joints.size());
+  check_description(links_, description.joints);
   for (HandLink& L : links_) L.finger = L.arm_joint = -1;
   const std::vector<int> leaves = leaves_by_name(links_);
   if (leaves.empty()) throw std::invalid_argument("URDF hand has no fingers (no links beyond the root)");

@@ -125,13 +125,12 @@ def run_campaign(scenario=None, trials: int = 100, seed: int = 0, out_dir="out/c
         if isinstance(v, bool) or not isinstance(v, int) or v < lo:
             raise ValueError(f"{name} must be an integer >= {lo}, got {v!r}")
     s = catching.load_scenario(path)  # fail early on a bad file or mode
-    if mode:
-        s.with_mode(mode)
+    # The mode by name (a Mode or a str may be given): records, resumption and workers use it.
+    run_mode = (s.with_mode(mode) if mode else s).mode.name
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     rec_path = out / RECORDS
     repair(rec_path)
-    run_mode = mode or s.mode.name
     # One directory may hold campaigns of both modes (for the comparison plot): a trial is
     # identified by its mode and index.
     done = {r["trial"] for r in read_records(out) if record_mode(r) == run_mode}
@@ -143,11 +142,11 @@ def run_campaign(scenario=None, trials: int = 100, seed: int = 0, out_dir="out/c
         if not todo:
             pass
         elif scheduler:
-            _run_dask(record, str(path), mode, seed, todo, writer, bar, scheduler)
+            _run_dask(record, str(path), run_mode, seed, todo, writer, bar, scheduler)
         elif workers == 1:
-            _run_here(record, str(path), mode, seed, todo, writer, bar)
+            _run_here(record, str(path), run_mode, seed, todo, writer, bar)
         else:
-            _run_pool(record, str(path), mode, seed, todo, workers, writer, bar)
+            _run_pool(record, str(path), run_mode, seed, todo, workers, writer, bar)
     finally:
         writer.close()
         if bar:

@@ -1,4 +1,4 @@
-"""Data shipped with ndacatch: the NDA Hand URDF and (later) scenario files."""
+"""Data shipped with ndacatch: the NDA Hand and arm URDFs and the scenario files."""
 
 from pathlib import Path
 

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A catching stage for the NDA Hand (issue 7; limits and their reasoning in
+<!-- A catching stage for the NDA Hand (limits and their reasoning in
      docs/nda_arm.md): two linear-motor stages that carry the hand across the
      catch plane (y, then z) and a wrist roll about the flight axis x. At q_a = 0
      the palm sits where the fixed hand of the seed stands (the world origin).

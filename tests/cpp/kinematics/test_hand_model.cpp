@@ -195,6 +195,25 @@ TEST(HandModel, BuildsFromAPlainDescription) {
   HandDescription no_tip = d;
   no_tip.links[2].collisions.clear();
   EXPECT_NE(message_of([&] { HandModel{no_tip}; }).find("'f_tip' has no fingertip"), std::string::npos);
+  // The joint values the URDF reader checks are the model's to check: a description built in code
+  // meets the same rules.
+  const auto joint_error = [&](auto edit) {
+    HandDescription bad = d;
+    edit(bad);
+    return message_of([&] { HandModel{bad}; });
+  };
+  EXPECT_EQ(joint_error([](HandDescription& b) { std::swap(b.joints[0].lower, b.joints[0].upper); }),
+            "hand description: joint 'j1' needs finite limits with lower < upper");
+  EXPECT_EQ(joint_error([](HandDescription& b) { b.joints[1].upper = NAN; }),
+            "hand description: joint 'j2' needs finite limits with lower < upper");
+  EXPECT_EQ(joint_error([](HandDescription& b) { b.joints[0].velocity = -1; }),
+            "hand description: joint 'j1' needs positive, finite velocity and effort limits");
+  EXPECT_EQ(joint_error([](HandDescription& b) { b.joints[1].effort = NAN; }),
+            "hand description: joint 'j2' needs positive, finite velocity and effort limits");
+  EXPECT_EQ(joint_error([](HandDescription& b) { b.links[2].axis *= 5; }),
+            "hand description: joint 'j2': the axis of link 'f_tip' must be a unit vector");
+  EXPECT_EQ(joint_error([](HandDescription& b) { b.joints.push_back(b.joints[0]); b.joints.back().name = "loose"; }),
+            "hand description: joint 'loose' belongs to no link");
 }
 
 TEST(Collision, PrimitiveDistances) {
