@@ -18,4 +18,5 @@ function(ndacatch_layer layer)
   target_compile_options(ndacatch_${layer} PRIVATE -Wall -Wextra -Wpedantic)
   # The C++ library for programs of its users (component "dev", kept out of the wheel).
   install(TARGETS ndacatch_${layer} EXPORT ndacatchTargets ARCHIVE DESTINATION lib COMPONENT dev)
+  set_property(GLOBAL APPEND PROPERTY NDACATCH_LAYERS ${layer})  # tests/cpp walks these
 endfunction()

@@ -19,6 +19,10 @@ function(ndacatch_layer_tests layer)
   gtest_discover_tests(ndacatch_${layer}_tests DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(layer grasp kinematics planning sim vision estimation trial parsers)
-  ndacatch_layer_tests(${layer})
+# Every declared layer with a test folder: a new folder is built and run without a list to edit.
+get_property(layers GLOBAL PROPERTY NDACATCH_LAYERS)
+foreach(layer ${layers})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer})
+    ndacatch_layer_tests(${layer})
+  endif()
 endforeach()

@@ -40,6 +40,9 @@ def test_every_layer_folder_is_a_declared_layer():
     headers = {p.name for p in (ROOT / "cpp/include/ndacatch").iterdir() if p.is_dir()}
     assert folders == set(layers), f"cpp/src folders {sorted(folders)} vs CMake layers {sorted(layers)}"
     assert headers <= set(layers), f"header folders without a layer: {sorted(headers - set(layers))}"
+    for place in ("bindings", "tests/cpp"):
+        mirrored = {p.name for p in (ROOT / place).iterdir() if p.is_dir()}
+        assert mirrored <= set(layers), f"{place} folders without a layer: {sorted(mirrored - set(layers))}"
     assert not list((ROOT / "cpp/src").glob("*.cpp")), "sources outside a layer folder"
     assert not list((ROOT / "cpp/include/ndacatch").glob("*.hpp")), "headers outside a layer folder"
 
