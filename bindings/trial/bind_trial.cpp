@@ -2,7 +2,6 @@
 #include <pybind11/stl.h>
 
 #include "convert.hpp"
-#include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/trial/scenario.hpp"
 #include "ndacatch/trial/trial.hpp"
 #include "ndacatch/sim/world.hpp"

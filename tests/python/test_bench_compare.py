@@ -86,7 +86,7 @@ def test_sim_compare_quick(scene):
 def test_missing_pybullet_is_reported_not_raised(monkeypatch):
     monkeypatch.setitem(sys.modules, "pybullet", None)  # import pybullet now raises ImportError
     why = bench_pybullet.missing()
-    assert why is not None and "pybullet" in why and "ndacatch[bench]" in why
+    assert why is not None and "pybullet" in why and "pip install pybullet opencv-python-headless" in why
     r = bench_compare.sim_compare(trials=1, ticks=20, progress=False)
     assert r["pybullet"] == {"not_run": why} and "ratio" not in r
     assert r["ndacatch"]["total"]["n"] == 20

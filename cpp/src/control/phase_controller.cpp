@@ -12,16 +12,6 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr std::size_t kVelocityWindow = 12;  // measurements in the velocity fit (12 ms at 1 kHz)
 }  // namespace
 
-const char* phase_name(Phase p) {
-  switch (p) {
-    case Phase::Standby: return "standby";
-    case Phase::Preshape: return "preshape";
-    case Phase::Catching: return "catching";
-    case Phase::Holding: return "holding";
-  }
-  return "?";
-}
-
 PhaseController::PhaseController(const CatchPlan& plan, const HandModel& hand, const ControlSettings& settings,
                                  Mode mode)
     : plan_(plan), hand_(hand), s_(settings), mode_(mode) {

@@ -103,8 +103,7 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(n) + " must be positive and finite");
   };
   finite_pos(o.ball_radius, "ball_radius");
-  // A ball of 1e154 m left the planner without a single IK start ("q0 must have 9 joint
-  // values, got 0"): a ball this hand can hold is well under a metre.
+  // A ball this hand can hold is well under a metre; far larger ones leave the IK without a start.
   if (o.ball_radius > 1.0) throw std::invalid_argument("ball_radius must be at most 1 m");
   if (!std::isfinite(o.x_c) || !std::isfinite(o.y_c) || !std::isfinite(o.x2) || !std::isfinite(o.ball_speed_x))
     throw std::invalid_argument("x_c, y_c, x2 and ball_speed_x must be finite");
@@ -119,8 +118,7 @@ void check_options(const HandModel& hand, const PlannerOptions& o) {
                                 std::to_string(hand.n_fingers()) + ")");
   for (double a : o.primary_angles_deg)
     if (!std::isfinite(a)) throw std::invalid_argument("primary_angles_deg must be finite");
-  // Catching points far out of reach left the IK without a start ("q0 must have 9 joint
-  // values, got 0" for z_c = 1e154): within 10 m of the palm.
+  // Catching points more than 10 m from the palm leave the IK without a start.
   if (std::abs(o.x_c) > 10 || std::abs(o.y_c) > 10 || std::abs(o.x2) > 10)
     throw std::invalid_argument("x_c, y_c and x2 must be within 10 m");
   for (double v : o.z_c)

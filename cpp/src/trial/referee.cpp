@@ -102,7 +102,10 @@ void Referee::check_readiness(const TrueState& s, const PhaseController& control
   late_on_arrival_ = controller.phase() < Phase::Catching;
   if (late_on_arrival_) return;
   const Eigen::VectorXd& a = controller.preshape();
-  const Eigen::VectorXd& b = plan_.candidates[controller.events().candidate].q_goal;
+  const int candidate = controller.events().candidate;
+  if (candidate < 0 || candidate >= static_cast<int>(plan_.candidates.size()))
+    throw std::logic_error("referee: the controller's candidate is not in the referee's plan");
+  const Eigen::VectorXd& b = plan_.candidates[candidate].q_goal;
   for (Eigen::Index j = 0; j < s.q.size(); ++j)
     late_on_arrival_ |= s.q(j) < std::min(a(j), b(j)) - 0.1 || s.q(j) > std::max(a(j), b(j)) + 0.1;
 }

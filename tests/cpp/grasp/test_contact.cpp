@@ -102,7 +102,7 @@ TEST(Jacobian, BlockDiagonalAndArmHand) {
 }
 
 TEST(ContactFrame, HugeNormalsDoNotOverflow) {
-  // |n|^2 overflowed to inf: the frame of (7.7e153, 7.7e153, 7.7e153) came out all zeros.
+  // |n|^2 overflows to inf for entries this large: the frame must still be orthonormal.
   const Eigen::Matrix3d R = contact_frame(Eigen::Vector3d::Constant(7.7e153));
   EXPECT_TRUE((R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-12));
   EXPECT_TRUE(R.col(0).isApprox(Eigen::Vector3d::Constant(1 / std::sqrt(3.0)), 1e-12));

@@ -123,7 +123,7 @@ TEST(AnalyticGrasps, BadInput) {
 }
 
 TEST(GraspProperties, OversizedInputIsAClearErrorNotAnAllocation) {
-  // G of 111111 x 9 made analyze_grasp allocate a 111111^2 null-space basis (std::bad_alloc).
+  // Beyond the size limit the null-space basis alone would need gigabytes: a clear error instead.
   const Eigen::MatrixXd G = Eigen::MatrixXd::Zero(kMaxAnalysisSize + 1, 3), J = Eigen::MatrixXd::Identity(3, 3);
   try {
     analyze_grasp(G, J);
@@ -133,7 +133,7 @@ TEST(GraspProperties, OversizedInputIsAClearErrorNotAnAllocation) {
   }
   EXPECT_THROW(manipulability(Eigen::MatrixXd::Zero(6, 3), Eigen::MatrixXd::Zero(3, kMaxAnalysisSize + 1)),
                std::invalid_argument);
-  // Entries of 5.5e153 made manipulability's sigma NaN.
+  // Entries this large overflow sigma's products to NaN: an error instead.
   EXPECT_THROW(manipulability(Eigen::MatrixXd::Constant(6, 9, 5.5e153), Eigen::MatrixXd::Identity(9, 9)),
                std::invalid_argument);
 }

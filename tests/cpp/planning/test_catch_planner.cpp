@@ -83,7 +83,7 @@ TEST(CatchPlanner, DeterministicAndValidated) {
   EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
   o.z_c.assign(1001, 0.0);  // 10^6 heights planned for ever before the limit
   EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
-  o.ball_radius = 1e154;  // left the planner without an IK start ("q0 must have 9 joint values")
+  o.ball_radius = 1e154;  // too large for the IK to find a start: an error naming ball_radius
   o.z_c = {0.0};
   EXPECT_THROW(plan_catch_grasps(nda(), o), std::invalid_argument);
   o.ball_radius = 0.031;

@@ -181,7 +181,7 @@ TEST(World, ValidateNamesTheScenarioKey) {
   o = WorldOptions{};
   o.ball.mass = 20;
   EXPECT_EQ(validation_error(o), "ball.mass must be in [0.001, 10] kg");
-  o.ball.mass = 5e-324;  // a denormal mass made the ball's state NaN
+  o.ball.mass = 5e-324;  // a denormal mass turns the ball's state NaN within a step
   EXPECT_EQ(validation_error(o), "ball.mass must be in [0.001, 10] kg");
   o = WorldOptions{};
   o.table.restitution = 1.5;

@@ -87,8 +87,13 @@ TEST(Referee, NoLineTwoDecisionWhileTheBallCrossedItIsLostTrack) {
   EXPECT_EQ(s.referee.verdict().detail, "no measurement at line 1");
 }
 
-TEST(Referee, ABallThatNeverArrivesIsMissed) {
+TEST(Referee, ABallThatNeverArrivesIsMissedWhateverTheControllerDid) {
+  // Before line 2 nothing is decided; the same state past line 2 without a line-2 decision is
+  // lost track (above), so only the ball's never arriving makes this a miss.
   Scene s;
   EXPECT_FALSE(s.at(0.20, Eigen::Vector3d(0.4, 0, 0), {}));
+  EXPECT_FALSE(std::isfinite(s.referee.verdict().lateral_deviation));  // line 2 never crossed
+  EXPECT_TRUE(std::isnan(s.referee.verdict().t_contact));
   EXPECT_EQ(s.referee.judge(s.controller.events()), Outcome::Missed);
+  EXPECT_EQ(s.referee.verdict().detail, "");
 }

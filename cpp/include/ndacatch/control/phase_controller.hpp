@@ -44,7 +44,6 @@
 namespace ndacatch {
 
 enum class Phase { Standby = 0, Preshape = 1, Catching = 2, Holding = 3 };
-const char* phase_name(Phase p);
 
 struct BallObservation {
   bool found = false;

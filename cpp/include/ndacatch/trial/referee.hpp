@@ -63,9 +63,11 @@ struct Verdict {
 
 class Referee {
  public:
+  // The plan is borrowed: it must outlive the referee (in a trial, both live in its state),
+  // and the controller passed to observe() must run the same plan.
   Referee(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan);
 
-  // One tick; true once the outcome is decided (the trial may end).
+  // One tick; true once the outcome is decided (the trial may end). s.hand must be set.
   bool observe(const TrueState& s, const PhaseController& controller);
   // The outcome when the trial has ended, given what the controller did.
   Outcome judge(const ControllerEvents& events);
