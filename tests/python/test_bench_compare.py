@@ -92,7 +92,7 @@ def test_missing_pybullet_is_reported_not_raised(monkeypatch):
     assert r["ndacatch"]["total"]["n"] == 20
     md = bench_compare.to_markdown({"machine": bench_compare.machine(), "load_before": [], "load_after": [],
                                     "sim": r}, "python bench/run.py --suite sim")
-    assert "**not run**" in md and "ndacatch[bench]" in md
+    assert "**not run**" in md and "pip install pybullet opencv-python-headless" in md
 
 
 def test_campaign_scaling_and_memory_in_fresh_processes():
