@@ -14,19 +14,14 @@ report) and `cli` (the `ndacatch` and `ndacatch-run` commands); `_core` is the C
 """
 
 from ndacatch._core import (
-    DEFAULT_RTOL,
     ArmHand,
-    ArmHandAnalysis,
-    ContactModel,
-    GraspAnalysis,
-    Hand,
-    Manipulability,
-    Mode,
-    Outcome,
-    PlannerOptions,
     BallMeasurement,
     BlobTracker,
     Camera,
+    Hand,
+    Mode,
+    Outcome,
+    PlannerOptions,
     Renderer,
     Scenario,
     Scene,
@@ -34,24 +29,32 @@ from ndacatch._core import (
     World,
     WorldContact,
     __version__,
+    compose_urdf,
+    line1_position,
     render,
     scene_at,
     triangulate,
     world_scene,
+)
+from ndacatch.grasp import (
+    DEFAULT_RTOL,
+    ArmHandAnalysis,
+    ContactModel,
+    GraspAnalysis,
+    Manipulability,
     analyze_arm_hand,
     analyze_grasp,
     arm_hand_jacobian,
-    compose_urdf,
     contact_frame,
     contact_rows,
+    examples,
     grasp_matrix,
     hand_jacobian,
-    line1_position,
     manipulability,
     planar_grasp_matrix,
+    report,
 )
 from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF
-from ndacatch.grasp import examples, report
 from ndacatch.planning import ArmHandGrasp, Candidate, Plan, arm_planning, plan_arm_hand_grasp, plan_catch_grasps
 from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
 
