@@ -11,7 +11,7 @@
 using namespace ndacatch;
 
 TEST(ContactFrame, IsRightHandedWithInwardNormalAsX) {
-  for (const Eigen::Vector3d n : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, -2),
+  for (const Eigen::Vector3d& n : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, -2),
                                   Eigen::Vector3d(0.3, -0.4, 0.5), Eigen::Vector3d(1e-3, 1, 1e-3)}) {
     const Eigen::Matrix3d R = contact_frame(n);
     EXPECT_TRUE((R.transpose() * R).isIdentity(1e-14));
@@ -61,7 +61,9 @@ TEST(GraspMatrix, TransposeMapsTwistToContactVelocities) {
     const Eigen::Vector3d local = R.transpose() * vp;
     const int n = contact_rows(models[i]);
     for (int k = 0; k < std::min(n, 3); ++k) EXPECT_NEAR(vs(row + k), local(k), 1e-14);
-    if (n == 4) EXPECT_NEAR(vs(row + 3), R.col(0).dot(tw.tail<3>()), 1e-14);
+    if (n == 4) {
+      EXPECT_NEAR(vs(row + 3), R.col(0).dot(tw.tail<3>()), 1e-14);
+    }
     row += n;
   }
 }

@@ -113,7 +113,9 @@ TEST(HandModel, HandJacobianIsInContactFrames) {
     }
     // Block diagonal: no column of another finger.
     for (int j = 0; j < 9; ++j)
-      if (j / 3 != c.finger) EXPECT_EQ(J.block(row - contact_rows(c.model), j, contact_rows(c.model), 1).norm(), 0.0);
+      if (j / 3 != c.finger) {
+        EXPECT_EQ(J.block(row - contact_rows(c.model), j, contact_rows(c.model), 1).norm(), 0.0);
+      }
   }
 }
 

@@ -38,7 +38,9 @@ TEST(CatchPlanner, EveryCandidateSatisfiesItsConstraints) {
     }
     EXPECT_TRUE(((c.q_goal - L.col(0)).array() >= 0).all() && ((L.col(1) - c.q_goal).array() >= 0).all());
     EXPECT_GE(hand_clearance(nda(), c.q_goal, c.ball_center, 0.031, {0, 1, 2}).distance, -1e-9);
-    if (c.primary_feasible) EXPECT_GE(c.sigma, c.sigma_primary);
+    if (c.primary_feasible) {
+      EXPECT_GE(c.sigma, c.sigma_primary);
+    }
     // sigma recomputed from the reported contacts and the hand Jacobian at q_goal.
     std::vector<FingerContact> cs;
     for (int f = 0; f < 3; ++f) cs.push_back({f, c.contact_points.col(f), c.contact_normals.col(f), ContactModel::HardFinger});
