@@ -18,6 +18,12 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
   for (std::size_t l = 0; l < links.size(); ++l) {
     const double gray = links[l].finger < 0 ? colors.palm : colors.hand;
     const bool moves = hand_moving && (links[l].finger >= 0 || hand.n_arm_joints() > 0);  // the palm moves on an arm
+    const auto tagged = [&](auto primitive) {  // what every primitive of this link shares
+      primitive.color = Eigen::Vector3d::Constant(gray);
+      primitive.id = id++;
+      primitive.dynamic = moves;
+      return primitive;
+    };
     for (const auto& p : links[l].collisions) {
       const Eigen::Isometry3d P = T[l] * p.origin;
       switch (p.kind) {
@@ -25,10 +31,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           Sphere sp;
           sp.center = P.translation();
           sp.radius = p.radius;
-          sp.color = Eigen::Vector3d::Constant(gray);
-          sp.id = id++;
-          sp.dynamic = moves;
-          s.spheres.push_back(sp);
+          s.spheres.push_back(tagged(sp));
           break;
         }
         case Primitive::Kind::Cylinder: {
@@ -37,20 +40,14 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
           c.a = P.translation() - half;
           c.b = P.translation() + half;
           c.radius = p.radius;
-          c.color = Eigen::Vector3d::Constant(gray);
-          c.id = id++;
-          c.dynamic = moves;
-          s.capsules.push_back(c);
+          s.capsules.push_back(tagged(c));
           break;
         }
         case Primitive::Kind::Box: {
           Box b;
           b.pose = P;
           b.size = p.size;
-          b.color = Eigen::Vector3d::Constant(gray);
-          b.id = id++;
-          b.dynamic = moves;
-          s.boxes.push_back(b);
+          s.boxes.push_back(tagged(b));
           break;
         }
       }
