@@ -103,6 +103,8 @@ TrialDraw checked_draw(const Scenario& sc, const HandModel& hand, std::uint64_t 
   return draw;
 }
 
+}  // namespace
+
 // Everything one trial owns; the constructor is the setup stage.
 struct TrialState {
   struct Command {
@@ -150,6 +152,8 @@ struct TrialState {
   BallObservation obs;          // this tick's
   int dropped_frames = 0;
 };
+
+namespace {
 
 void step(TrialState& s) {
   s.world.step();
@@ -305,31 +309,56 @@ void TrialLog::resize(Eigen::Index n, Eigen::Index joints, Eigen::Index arm_join
   phase.conservativeResize(n);
 }
 
+Trial::Trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
+             const TrialOptions& opt)
+    : state_(std::make_unique<TrialState>(sc, hand, plan, seed)), options_(opt),
+      n_ticks_(static_cast<int>(std::lround(sc.duration / sc.world.dt))) {
+  partial_.seed = seed;
+  partial_.draw = state_->draw;
+  if (opt.log) partial_.log.resize(n_ticks_, hand.n_joints(), state_->n_arm);
+}
+
+Trial::~Trial() = default;
+
+bool Trial::tick() {
+  if (done()) return false;
+  TrialState& s = *state_;
+  const bool timing = options_.time_stages;
+  StageTimes& times = partial_.times;
+  timed(timing, times.physics, [&] { step(s); });
+  sense(s, timing, times);
+  timed(timing, times.control, [&] {
+    estimate(s);
+    act(s);
+  });
+  if (options_.log) record(s, tick_, partial_.log);
+  decided_ = judge(s);
+  ++tick_;
+  return !done();
+}
+
+bool Trial::done() const { return decided_ || tick_ >= n_ticks_; }
+int Trial::ticks() const { return tick_; }
+
+TrialResult Trial::result() {
+  TrialResult r = partial_;
+  conclude(*state_, r);
+  r.duration = tick_ * state_->sc.world.dt;
+  if (options_.log) r.log.resize(tick_, state_->shown_hand.n_joints(), state_->n_arm);  // the ticks run
+  return r;
+}
+
+const World& Trial::world() const { return state_->world; }
+World& Trial::world() { return state_->world; }
+const PhaseController& Trial::controller() const { return state_->controller; }
+const BallObservation& Trial::observation() const { return state_->obs; }
+
 TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
                       const TrialOptions& opt) {
-  TrialState s(sc, hand, plan, seed);  // setup
-  TrialResult r;
-  r.seed = seed;
-  r.draw = s.draw;
-  const int n = static_cast<int>(std::lround(sc.duration / sc.world.dt));
-  if (opt.log) r.log.resize(n, hand.n_joints(), s.n_arm);
-  const bool timing = opt.time_stages;
-  bool decided = false;
-  int tick = 0;
-  for (; tick < n && !decided; ++tick) {
-    timed(timing, r.times.physics, [&] { step(s); });
-    sense(s, timing, r.times);
-    timed(timing, r.times.control, [&] {
-      estimate(s);
-      act(s);
-    });
-    if (opt.log) record(s, tick, r.log);
-    decided = judge(s);
+  Trial trial(sc, hand, plan, seed, opt);
+  while (trial.tick()) {
   }
-  conclude(s, r);
-  r.duration = tick * sc.world.dt;
-  if (opt.log) r.log.resize(tick, hand.n_joints(), s.n_arm);  // trim to the ticks run
-  return r;
+  return trial.result();
 }
 
 }  // namespace ndacatch

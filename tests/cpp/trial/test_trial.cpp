@@ -88,6 +88,25 @@ TEST(Trial, IdealNominalCatchRecordsTheEpsilonOfTheHeldGrasp) {
   EXPECT_TRUE(force_closure_lp(w.wrenches).force_closure);
 }
 
+TEST(Trial, SteppedTickByTickTheWorldClockAndTheControllerAdvanceTogether) {
+  Trial trial(ideal(), nda(), ideal_plan(), 1);
+  EXPECT_EQ(trial.ticks(), 0);
+  bool preshaped = false;
+  while (trial.tick()) {
+    ASSERT_NEAR(trial.world().time(), trial.ticks() * ideal().world.dt, 1e-12);
+    preshaped = preshaped || trial.controller().phase() != Phase::Standby;
+  }
+  EXPECT_TRUE(trial.done());
+  EXPECT_FALSE(trial.tick());  // a finished trial stays finished
+  EXPECT_TRUE(preshaped);
+  const TrialResult r = trial.result();
+  EXPECT_EQ(r.outcome, Outcome::Caught) << r.detail;
+  EXPECT_EQ(r.log.t.size(), trial.ticks());
+  EXPECT_NEAR(r.duration, trial.ticks() * ideal().world.dt, 1e-12);
+  // The judging tick is hold_time after first contact (referee.hpp).
+  EXPECT_NEAR(r.duration, r.t_contact + ideal().control.hold_time, 2 * ideal().world.dt);
+}
+
 TEST(Trial, PhaseChangesFollowTheMeasuredCrossings) {
   const TrialResult r = run_trial(ideal(), nda(), ideal_plan(), 2);
   ASSERT_GT(r.log.t.size(), 10);

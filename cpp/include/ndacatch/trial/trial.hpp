@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,45 @@ struct TrialOptions {
 // The estimator's model of the scenario's world (not a trial's perturbed
 // draw: the controller never sees that).
 BallEstimatorOptions estimator_options(const Scenario& scenario);
+
+struct TrialState;  // trial.cpp: the world, cameras, estimator, controller and referee of one trial
+class World;
+class PhaseController;
+struct BallObservation;
+
+// One trial advanced a tick at a time: what run_trial runs to the end, for
+// callers that step it themselves (environments, phases after the catch).
+// The plan must come from plan_catch_grasps(hand, planner_options(scenario));
+// the scenario, hand and plan must outlive the trial.
+class Trial {
+ public:
+  Trial(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
+        const TrialOptions& options = {});
+  ~Trial();
+  Trial(const Trial&) = delete;
+  Trial& operator=(const Trial&) = delete;
+
+  // One 1 kHz tick (physics, sensing, estimate, command, record, judge);
+  // false once the outcome is decided or the scenario's duration has run out.
+  bool tick();
+  bool done() const;
+  int ticks() const;  // ticks run so far
+
+  // The referee's verdict, the controller's events and the logs so far.
+  TrialResult result();
+
+  const World& world() const;
+  World& world();
+  const PhaseController& controller() const;
+  const BallObservation& observation() const;  // this tick's, as the controller saw it
+
+ private:
+  std::unique_ptr<TrialState> state_;
+  TrialResult partial_;  // seed, draw, logs and stage times as they grow
+  TrialOptions options_;
+  int n_ticks_ = 0, tick_ = 0;
+  bool decided_ = false;
+};
 
 // The plan must come from plan_catch_grasps(hand, planner_options(scenario)).
 TrialResult run_trial(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
