@@ -22,6 +22,7 @@ void init_trial(py::module_& m) {
       .value("late", Outcome::Late, "The hand was not on its planned motion when the ball arrived.")
       .value("lost_track", Outcome::LostTrack, "The tracker lost the ball before the line-2 decision.")
       .value("out_of_reach", Outcome::OutOfReach, "Arm mode: no reachable grasp near the predicted crossing.")
+      .value("slipped", Outcome::Slipped, "Held by the thumb and another finger, then lost before the judging time.")
       .finalize();
 
   py::class_<TrialDraw>(m, "TrialDraw", "What one trial drew from its seed (the scenario's perturbations).")
@@ -90,6 +91,15 @@ void init_trial(py::module_& m) {
                     "Largest acceleration of a linear arm stage over the trial, averaged over 10 ms (m/s^2).")
       .def_readonly("arm_acceleration_ratio", &TrialResult::arm_acceleration_ratio,
                     "Largest 10 ms-averaged arm joint acceleration / its limit over the trial.")
+      .def_readonly("first_link", &TrialResult::first_link, "The hand link the ball touched first ('' without contact).")
+      .def_readonly("contact_speed", &TrialResult::contact_speed,
+                    "Relative speed of the ball and the touched link's point at first contact (m/s; NaN without).")
+      .def_readonly("contact_normal_speed", &TrialResult::contact_normal_speed,
+                    "The speed at which they approached along the contact normal (m/s, > 0).")
+      .def_readonly("peak_impact_force", &TrialResult::peak_impact_force,
+                    "Largest total ball-hand normal force of any tick after first contact (N).")
+      .def_readonly("held_time", &TrialResult::held_time,
+                    "First contact to the ball leaving the hand, or to the judging time (s).")
       .def_property_readonly("arm_q", [](const TrialResult& r) { return r.log.arm_q; },
                              "1 kHz log of the arm's coordinates (N, n_arm_joints).")
       .def_property_readonly("arm_q_target", [](const TrialResult& r) { return r.log.arm_q_target; },

@@ -8,7 +8,7 @@ import ndacatch as nc
 def test_names_are_the_record_strings():
     assert [m.name for m in nc.Mode] == ["paper", "predictive", "arm"]
     assert tuple(o.name for o in nc.Outcome) == nc.OUTCOMES
-    assert nc.OUTCOMES == ("caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach")
+    assert nc.OUTCOMES == ("caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach", "slipped")
     assert nc.Outcome["bounced_off"] is nc.Outcome.bounced_off
 
 

@@ -5,8 +5,8 @@
 
 namespace ndacatch {
 namespace {
-constexpr Outcome kAll[] = {Outcome::Caught,  Outcome::Missed,    Outcome::BouncedOff, Outcome::Dropped,
-                            Outcome::Late,    Outcome::LostTrack, Outcome::OutOfReach};
+constexpr Outcome kAll[] = {Outcome::Caught, Outcome::Missed,    Outcome::BouncedOff, Outcome::Dropped,
+                            Outcome::Late,   Outcome::LostTrack, Outcome::OutOfReach, Outcome::Slipped};
 }  // namespace
 
 const char* to_string(Outcome outcome) {
@@ -18,6 +18,7 @@ const char* to_string(Outcome outcome) {
     case Outcome::Late: return "late";
     case Outcome::LostTrack: return "lost_track";
     case Outcome::OutOfReach: return "out_of_reach";
+    case Outcome::Slipped: return "slipped";
   }
   throw std::invalid_argument("outcome: not an Outcome value (" + std::to_string(static_cast<int>(outcome)) + ")");
 }
@@ -26,7 +27,7 @@ Outcome outcome_from_string(const std::string& name) {
   std::string allowed;
   for (Outcome o : kAll) {
     if (name == to_string(o)) return o;
-    allowed += allowed.empty() ? "" : o == Outcome::OutOfReach ? " or " : ", ";
+    allowed += allowed.empty() ? "" : o == Outcome::Slipped ? " or " : ", ";
     allowed += std::string("\"") + to_string(o) + "\"";
   }
   throw std::invalid_argument("outcome: must be " + allowed + ", got \"" + name + "\"");

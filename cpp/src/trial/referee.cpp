@@ -58,7 +58,7 @@ double achieved_epsilon(const Eigen::MatrixX3d& P, const Eigen::MatrixX3d& N, co
 }  // namespace
 
 Referee::Referee(const Scenario& sc, const HandModel& hand, const CatchPlan& plan)
-    : plan_(plan), x2_(sc.control.x2), x3_(sc.planner.x_c), hold_time_(sc.control.hold_time),
+    : plan_(plan), x2_(sc.control.x2), x3_(sc.planner.x_c), hold_time_(sc.control.hold_time), dt_(sc.world.dt),
       friction_(sc.world.contact.fingertip.friction), arm_limits_(hand.arm_joint_limits()),
       arm_speed_(hand.arm_velocity_limits()) {
   arm_acceleration_limit_.resize(hand.n_arm_joints());
@@ -90,12 +90,46 @@ bool Referee::observe(const TrueState& s, const PhaseController& controller) {
     v_.t_contact = s.t;
     p_contact_ = s.ball;
     t_judge_ = s.t + hold_time_;
+    record_first_contact(s);
   }
   check_readiness(s, controller);
   if (fingers.size() >= 2) between_fingers_ = true;
+  if (contact_) measure_contact(s, fingers);
   if (contact_ && judge_contact(s, fingers, table_touch)) decided = true;
+  if (contact_) v_.held_time = s.t - v_.t_contact;
+  last_ball_velocity_ = s.ball_velocity;
+  last_q_ = s.q;
+  last_arm_q_ = s.hand->arm_q();
   return decided;
 }
+
+void Referee::record_first_contact(const TrueState& s) {
+  const WorldContact* first = nullptr;
+  for (const auto& c : s.contacts)
+    if (c.link >= 0 && (!first || c.normal_force > first->normal_force)) first = &c;
+  v_.first_link = s.hand->links()[first->link].name;
+  if (last_q_.size() == 0) return;  // contact at the first tick: no motion to difference
+  // The touched point's velocity: where the link's last pose carried it, over the tick.
+  HandModel before = *s.hand;
+  before.set_arm_q(last_arm_q_);
+  const Eigen::Isometry3d now = s.hand->link_poses(s.q)[first->link];
+  const Eigen::Isometry3d then = before.link_poses(last_q_)[first->link];
+  const Eigen::Vector3d point_velocity = (first->point - then * (now.inverse() * first->point)) / dt_;
+  const Eigen::Vector3d relative = last_ball_velocity_ - point_velocity;
+  v_.contact_speed = relative.norm();
+  v_.contact_normal_speed = -relative.dot(first->normal);  // the normal points into the ball
+}
+
+void Referee::measure_contact(const TrueState& s, const std::set<int>& fingers) {
+  double force = 0;
+  for (const auto& c : s.contacts)
+    if (c.link >= 0) force += c.normal_force;
+  v_.peak_impact_force = std::isnan(v_.peak_impact_force) ? force : std::max(v_.peak_impact_force, force);
+  held_ticks_ = fingers.count(0) > 0 && fingers.size() >= 2 ? held_ticks_ + 1 : 0;
+  held_ = held_ || held_ticks_ >= kHeldTicks;
+}
+
+Outcome Referee::lost(Outcome otherwise) const { return held_ ? Outcome::Slipped : otherwise; }
 
 void Referee::measure_arm(const TrueState& s) {
   for (Eigen::Index k = 0; k < s.arm_q.size(); ++k) {
@@ -154,11 +188,13 @@ void Referee::check_readiness(const TrueState& s, const PhaseController& control
 // judging time, held or not.
 bool Referee::judge_contact(const TrueState& s, const std::set<int>& fingers, bool table_touch) {
   if (table_touch || s.ball.z() < p_contact_.z() - 0.1) {
-    v_.outcome = Outcome::Dropped;
+    v_.outcome = lost(Outcome::Dropped);
     return true;
   }
   if ((s.ball - p_contact_).norm() > 0.1) {
-    v_.outcome = between_fingers_ ? Outcome::BouncedOff : Outcome::Missed;  // a glancing touch of one finger is a miss
+    // A glancing touch of one finger is a miss.
+    v_.outcome = lost(between_fingers_ ? Outcome::BouncedOff : Outcome::Missed);
+    v_.detail = "first touched " + v_.first_link;
     return true;
   }
   if (!(s.t >= t_judge_)) return false;
@@ -176,7 +212,7 @@ bool Referee::judge_contact(const TrueState& s, const std::set<int>& fingers, bo
     v_.sigma_achieved = achieved_sigma(*s.hand, s.q, s.ball, fc, v_.held_points, v_.held_normals);
     v_.epsilon_achieved = achieved_epsilon(v_.held_points, v_.held_normals, s.ball, friction_);
   } else {
-    v_.outcome = fingers.empty() ? Outcome::BouncedOff : Outcome::Dropped;
+    v_.outcome = lost(fingers.empty() ? Outcome::BouncedOff : Outcome::Dropped);
     v_.detail = "not held by two fingers with the thumb at t_contact + hold_time";
   }
   return true;

@@ -271,6 +271,11 @@ void conclude(TrialState& s, TrialResult& r) {
   r.arm_speed_ratio = v.arm_speed_ratio;
   r.arm_peak_acceleration = v.arm_peak_acceleration;
   r.arm_acceleration_ratio = v.arm_acceleration_ratio;
+  r.first_link = v.first_link;
+  r.contact_speed = v.contact_speed;
+  r.contact_normal_speed = v.contact_normal_speed;
+  r.peak_impact_force = v.peak_impact_force;
+  r.held_time = v.held_time;
   r.dropped_frames = s.dropped_frames;
   r.reach_error = e.reach_error;
   r.t_line1 = e.t_line1;

@@ -58,23 +58,32 @@ def deviation_table(records: list[dict], step: float = 0.01) -> dict:
     return out
 
 
+def spread(values) -> dict:
+    """The median and the 5th and 95th percentiles of `values`."""
+    q = np.percentile(values, [5, 50, 95])
+    return {"median": float(q[1]), "p5": float(q[0]), "p95": float(q[2])}
+
+
 def summarize(records: list[dict]) -> dict:
-    """`trials`, `caught`, `success_rate`, `wilson95`, `outcomes`, per mode and overall, and the
-    achieved-sigma and achieved-epsilon distributions of the catches."""
+    """`trials`, `caught`, `success_rate`, `wilson95`, `outcomes`, per mode and overall; the
+    achieved-sigma and achieved-epsilon distributions of the catches; and over every trial with
+    a contact, how the ball met the hand (contact_speed, peak_impact_force, held_time)."""
     def block(recs):
         """The statistics of one group of records."""
         n = len(recs)
         caught = sum(r["outcome"] == "caught" for r in recs)
-        sig = [r["sigma_achieved"] for r in recs if r["outcome"] == "caught" and r.get("sigma_achieved")]
         out = {"trials": n, "caught": caught, "success_rate": caught / n if n else 0.0,
                "wilson95": list(wilson95(caught, n)), "outcomes": dict(Counter(r["outcome"] for r in recs))}
+        sig = [r["sigma_achieved"] for r in recs if r["outcome"] == "caught" and r.get("sigma_achieved")]
         if sig:
-            q = np.percentile(sig, [5, 50, 95])
-            out["sigma_achieved"] = {"median": float(q[1]), "p5": float(q[0]), "p95": float(q[2])}
+            out["sigma_achieved"] = spread(sig)
         eps = [r["epsilon_achieved"] for r in recs if r["outcome"] == "caught" and r.get("epsilon_achieved") is not None]
         if eps:  # 0 counts: a catch held without force closure
-            q = np.percentile(eps, [5, 50, 95])
-            out["epsilon_achieved"] = {"median": float(q[1]), "p5": float(q[0]), "p95": float(q[2])}
+            out["epsilon_achieved"] = spread(eps)
+        for key in ("contact_speed", "peak_impact_force", "held_time"):
+            vals = [r[key] for r in recs if r.get(key) is not None]
+            if vals:
+                out[key] = spread(vals)
         within = reach95(recs)
         if within is not None:
             out["within_95_m"] = within  # caught >= 95 % of the throws this close to the plane

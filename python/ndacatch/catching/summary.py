@@ -42,6 +42,11 @@ def trial_summary(result, scenario=None) -> dict:
         "fingers_holding": list(result.fingers_holding),
         "duration": float(result.duration),
         "lateral_deviation": _num(result.lateral_deviation),
+        "first_link": result.first_link,
+        "contact_speed": _num(result.contact_speed),
+        "contact_normal_speed": _num(result.contact_normal_speed),
+        "peak_impact_force": _num(result.peak_impact_force),
+        "held_time": _num(result.held_time),
     }
     if result.arm_q.shape[1] or not math.isnan(result.reach_error):
         d["reach_error"] = _num(result.reach_error)

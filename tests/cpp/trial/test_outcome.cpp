@@ -12,9 +12,9 @@ using ndacatch::test::message_of;
 
 TEST(Outcome, StringsRoundTrip) {
   const Outcome all[] = {Outcome::Caught, Outcome::Missed,    Outcome::BouncedOff, Outcome::Dropped,
-                         Outcome::Late,   Outcome::LostTrack, Outcome::OutOfReach};
-  const char* names[] = {"caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach"};
-  for (int i = 0; i < 7; ++i) {
+                         Outcome::Late,   Outcome::LostTrack, Outcome::OutOfReach, Outcome::Slipped};
+  const char* names[] = {"caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach", "slipped"};
+  for (int i = 0; i < 8; ++i) {
     EXPECT_STREQ(to_string(all[i]), names[i]);
     EXPECT_EQ(outcome_from_string(names[i]), all[i]);
   }
@@ -22,8 +22,8 @@ TEST(Outcome, StringsRoundTrip) {
 
 TEST(Outcome, BadStringsNameTheValueAndTheAllowedOnes) {
   EXPECT_EQ(message_of([] { outcome_from_string("won"); }),
-            "outcome: must be \"caught\", \"missed\", \"bounced_off\", \"dropped\", \"late\", \"lost_track\" or "
-            "\"out_of_reach\", got \"won\"");
+            "outcome: must be \"caught\", \"missed\", \"bounced_off\", \"dropped\", \"late\", \"lost_track\", "
+            "\"out_of_reach\" or \"slipped\", got \"won\"");
   EXPECT_THROW(outcome_from_string("bounced off"), std::invalid_argument);
   EXPECT_THROW(to_string(static_cast<Outcome>(-1)), std::invalid_argument);
 }

@@ -7,9 +7,9 @@
 
 namespace ndacatch {
 
-enum class Outcome { Caught, Missed, BouncedOff, Dropped, Late, LostTrack, OutOfReach };
+enum class Outcome { Caught, Missed, BouncedOff, Dropped, Late, LostTrack, OutOfReach, Slipped };
 
-// "caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach".
+// "caught", "missed", "bounced_off", "dropped", "late", "lost_track", "out_of_reach", "slipped".
 const char* to_string(Outcome outcome);
 // Throws std::invalid_argument naming the bad value and the allowed ones.
 Outcome outcome_from_string(const std::string& name);

@@ -21,7 +21,18 @@
 //   glanced off one finger or the palm and flew on;
 // - out_of_reach (arm mode): at its line-2 decision the controller found the
 //   predicted crossing farther than control.reach_tolerance from every grasp
-//   the hand can reach from within the arm's limits; the trial ends there.
+//   the hand can reach from within the arm's limits; the trial ends there;
+// - slipped: the hand held the ball (the thumb and another finger touching it
+//   for kHeldTicks ticks in a row) and lost it before the judging time (it
+//   fell, or got away).
+// Bounced off and missed name the first link the ball touched in the detail
+// (a fingertip pad or a bare link: their restitutions differ).
+//
+// Every trial with a contact also records how hard the ball met the hand:
+// the relative speed of the ball and the touched link's point at the first
+// contact (the ball's velocity of the tick before, the point's from the
+// link's poses of the two ticks), the peak total ball-hand normal force
+// (Bullet's impulse over the step), and how long the ball stayed in the hand.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,7 +78,17 @@ struct Verdict {
   // Arm: the largest acceleration a linear stage really had, averaged over 10 ms
   // (m/s^2), and the largest such acceleration of any arm joint / its limit.
   double arm_peak_acceleration = 0.0, arm_acceleration_ratio = 0.0;
+  // The first contact: the link touched, the relative speed of the ball and
+  // the link's point (m/s), and the speed at which they approach along the
+  // contact normal (> 0: approaching).
+  std::string first_link;
+  double contact_speed = NAN, contact_normal_speed = NAN;
+  double peak_impact_force = NAN;  // N: the largest total ball-hand normal force of any tick after contact
+  double held_time = NAN;          // s: first contact to the ball leaving the hand, or to the judging time
 };
+
+// Ticks in a row with the thumb and another finger on the ball that count as held.
+inline constexpr int kHeldTicks = 20;
 
 class Referee {
  public:
@@ -88,9 +109,12 @@ class Referee {
   void measure_flight(const TrueState& s);
   void check_readiness(const TrueState& s, const PhaseController& controller);
   bool judge_contact(const TrueState& s, const std::set<int>& fingers, bool table_touch);
+  void record_first_contact(const TrueState& s);
+  void measure_contact(const TrueState& s, const std::set<int>& fingers);
+  Outcome lost(Outcome otherwise) const;  // a ball lost after contact: slipped once held
 
   const CatchPlan& plan_;
-  double x2_, x3_, hold_time_;
+  double x2_, x3_, hold_time_, dt_;
   double friction_;  // the scenario's nominal ball-on-fingertip friction (the held grasp's epsilon)
   Eigen::MatrixX2d arm_limits_;
   Eigen::VectorXd arm_speed_, arm_acceleration_limit_;
@@ -101,6 +125,11 @@ class Referee {
   bool readiness_checked_ = false, late_on_arrival_ = false;
   Eigen::Vector3d p_contact_ = Eigen::Vector3d::Zero();
   double t_judge_ = INFINITY;
+  // The tick before: the ball's velocity and the hand's pose, for the contact speed.
+  Eigen::Vector3d last_ball_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::VectorXd last_q_, last_arm_q_;
+  int held_ticks_ = 0;  // in a row, the thumb and another finger on the ball
+  bool held_ = false;   // held once
 };
 
 }  // namespace ndacatch

@@ -60,6 +60,12 @@ struct TrialResult {
   // The largest acceleration a linear stage had, averaged over 10 ms (m/s^2),
   // and the largest such acceleration of any arm joint / its limit.
   double arm_peak_acceleration = 0.0, arm_acceleration_ratio = 0.0;
+  // How the ball met the hand (referee.hpp): the first link touched, the
+  // relative speed at first contact and its normal part (m/s), the peak
+  // ball-hand normal force (N) and how long the ball stayed in the hand (s).
+  // contact_normal_speed > 0: the ball and the link approached.
+  std::string first_link;
+  double contact_speed = NAN, contact_normal_speed = NAN, peak_impact_force = NAN, held_time = NAN;
   double duration = 0.0;             // simulated seconds
   TrialLog log;
   StageTimes times;
