@@ -53,8 +53,15 @@ void def_setting_dicts(py::class_<Scenario>& c) {
     d["squeeze_deg"] = s.control.squeeze_deg;
     d["hold_time"] = s.control.hold_time;
     d["reach_tolerance"] = s.control.reach_tolerance;
+    d["squeeze_delay"] = s.control.squeeze_delay;
+    d["close_sigma"] = s.control.close_sigma;
+    d["replan_while_closing"] = s.control.replan_while_closing;
+    d["grasp_margin"] = s.control.grasp_margin;
+    d["catch_bandwidth_hz"] = s.control.catch_bandwidth_hz;
+    d["catch_damping_ratio"] = s.control.catch_damping_ratio;
     return d;
-  }, "The controller's settings.");
+  }, "The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, "
+     "catch_bandwidth_hz and catch_damping_ratio: docs/catching.md).");
   c.def_property_readonly("perturbations", [](const Scenario& s) {
     const Perturbations& P = s.perturbations;
     py::dict d;

@@ -30,6 +30,20 @@ inline const CatchPlan& paper_plan() {
   return plan;
 }
 
+// paper.toml in predictive mode, and its plan (every lateral row).
+inline const Scenario& predictive() {
+  static const Scenario scenario = [] {
+    Scenario s = paper();
+    s.mode = Mode::Predictive;
+    return s;
+  }();
+  return scenario;
+}
+inline const CatchPlan& predictive_plan() {
+  static const CatchPlan plan = plan_catch_grasps(nda(), planner_options(predictive()));
+  return plan;
+}
+
 inline const Scenario& ideal() {
   static const Scenario scenario = load_scenario_file(IDEAL_TOML);
   return scenario;

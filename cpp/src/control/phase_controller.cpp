@@ -89,12 +89,41 @@ int PhaseController::nearest_candidate(double y, double z) const {
   return best;
 }
 
+int PhaseController::chosen_candidate(const Eigen::Vector2d& yz, const Eigen::Vector2d& sigma_yz) const {
+  const int nearest = nearest_candidate(yz.x(), yz.y());
+  if (!(s_.grasp_margin > 0) || !sigma_yz.allFinite()) return nearest;
+  const CatchCandidate& n = plan_.candidates[nearest];
+  // Within the predicted spread (an ellipse of grasp_margin sigmas), and at
+  // least the nearest candidate's distance, so there is always a choice.
+  const Eigen::Vector2d axes = (s_.grasp_margin * sigma_yz).cwiseMax(1e-6);
+  const auto spread = [&](const CatchCandidate& c) {
+    return Eigen::Vector2d((c.y_c - yz.x()) / axes.x(), (c.z_c - yz.y()) / axes.y()).norm();
+  };
+  const double bound = std::max(1.0, spread(n));
+  int best = nearest;
+  for (int i = 0; i < static_cast<int>(plan_.candidates.size()); ++i) {
+    const CatchCandidate& c = plan_.candidates[i];
+    if (c.feasible && spread(c) <= bound && c.sigma > plan_.candidates[best].sigma) best = i;
+  }
+  return best;
+}
+
+std::pair<double, double> PhaseController::finger_impedance() const {
+  if (!(s_.catch_bandwidth_hz > 0) || std::isnan(events_.t_close)) return {0.0, 0.0};
+  return {s_.catch_bandwidth_hz, s_.catch_damping_ratio};
+}
+
 Eigen::VectorXd PhaseController::opened(const Eigen::VectorXd& q, double rad) const {
   Eigen::VectorXd out = q;
   for (const auto& F : hand_.fingers())
     for (std::size_t k = 1; k < F.joints.size(); ++k) out(F.joints[k]) -= rad;  // positive closes
   const Eigen::MatrixX2d L = hand_.joint_limits();
   return out.cwiseMax(L.col(0)).cwiseMin(L.col(1));
+}
+
+double PhaseController::close_lead() const {
+  const double spread = std::isfinite(events_.sigma_arrival) ? s_.close_sigma * events_.sigma_arrival : 0.0;
+  return s_.close_lead + spread;
 }
 
 double PhaseController::velocity_x() const {
@@ -128,11 +157,20 @@ void PhaseController::aim(const BallObservation& m) {
   events_.y_pred = m.yz_cross.x();
   events_.z_pred = m.yz_cross.y();
   const Eigen::Vector2d yz = with_arm() ? place_arm(m.yz_cross) : Eigen::Vector2d(m.yz_cross);
-  const int c = nearest_candidate(yz.x(), yz.y());
+  const int c = chosen_candidate(yz, m.sigma_yz);
   const CatchCandidate& cc = plan_.candidates[c];
   events_.reach_error = std::hypot(cc.y_c - yz.x(), cc.z_c - yz.y());
-  if (c != events_.candidate) retarget(c);
-  if (phase_ == Phase::Catching) events_.t_arrival = m.t_cross;
+  if (c != events_.candidate) {
+    if (std::isnan(events_.t_close)) retarget(c);
+    else {  // re-planned while closing: straight to the new grasp
+      events_.candidate = c;
+      targets_ = plan_.candidates[c].q_goal;
+    }
+  }
+  if (phase_ == Phase::Catching) {
+    events_.t_arrival = m.t_cross;
+    if (std::isfinite(m.sigma_t)) events_.sigma_arrival = m.sigma_t;
+  }
 }
 
 const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
@@ -177,8 +215,8 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       }
       break;
     case Phase::Catching:
-      if (predictive() && std::isnan(events_.t_close)) aim(m);
-      if (std::isnan(events_.t_close) && m.t >= events_.t_arrival - s_.close_lead) {
+      if (predictive() && (std::isnan(events_.t_close) || s_.replan_while_closing)) aim(m);
+      if (std::isnan(events_.t_close) && m.t >= events_.t_arrival - close_lead()) {
         events_.t_close = m.t;
         targets_ = plan_.candidates[events_.candidate].q_goal;
       }

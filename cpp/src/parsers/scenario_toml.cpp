@@ -229,6 +229,11 @@ void read_control(Reader& r, Scenario& s) {
   ctl.number("hold_time", s.control.hold_time);
   ctl.number("reach_tolerance", s.control.reach_tolerance);
   ctl.number("servo_bandwidth_hz", s.world.servo.bandwidth_hz);
+  ctl.number("close_sigma", s.control.close_sigma);
+  ctl.flag("replan_while_closing", s.control.replan_while_closing);
+  ctl.number("grasp_margin", s.control.grasp_margin);
+  ctl.number("catch_bandwidth_hz", s.control.catch_bandwidth_hz);
+  ctl.number("catch_damping_ratio", s.control.catch_damping_ratio);
   ctl.finish();
 }
 

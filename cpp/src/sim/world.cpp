@@ -91,6 +91,7 @@ struct Drives {
   const std::vector<btMultiBodyJointMotor*>& rows;
   const std::vector<double>& added_mass;
   std::vector<SeriesCompliance>* compliance;
+  ServoGains gains;  // the group's position loop
 };
 
 // A motor-driven joint as a real servo drive runs it: a velocity loop far
@@ -136,10 +137,10 @@ double drive_motor(btMultiBodyJointMotor& row, const MotorParams& m, double v_de
 // joint's velocity limit and what the motor reaches: a row that can never
 // reach its target leaves the speed to the explicit torque, whose back-EMF
 // slope -stall / no_load is far too stiff a damper for explicit steps.
-double velocity_demand(double q_ref, double v_ref, double q, double v_limit, const MotorParams* m, const WorldOptions& o) {
-  const double w = 2.0 * M_PI * o.servo.bandwidth_hz;
+double velocity_demand(double q_ref, double v_ref, double q, double v_limit, const MotorParams* m, ServoGains g) {
+  const double w = 2.0 * M_PI * g.bandwidth_hz;
   const double v_max = m ? std::min(v_limit, kReachable * m->no_load_speed) : v_limit;
-  return std::clamp(v_ref + w * (q_ref - q) / (2.0 * o.servo.damping_ratio), -v_max, v_max);
+  return std::clamp(v_ref + w * (q_ref - q) / (2.0 * g.damping_ratio), -v_max, v_max);
 }
 
 // The share of the velocity error a drive's velocity loop closes per tick.
@@ -155,8 +156,8 @@ double velocity_loop_gain(const WorldOptions& o) {
 // so the load rings at the mode as measured on a held carriage. Returns the
 // spring-damper's force on the joint.
 double servo_compliant(SeriesCompliance& c, double q_ref, double v_ref, double x_load, double v_load, double g_along,
-                       const HandJoint& joint, const MotorParams* m, const WorldOptions& o) {
-  const double v_des = velocity_demand(q_ref, v_ref, c.x, joint.velocity, m, o);
+                       const HandJoint& joint, const MotorParams* m, const WorldOptions& o, ServoGains g) {
+  const double v_des = velocity_demand(q_ref, v_ref, c.x, joint.velocity, m, g);
   const double need = c.force_for_velocity(c.v + velocity_loop_gain(o) * (v_des - c.v), x_load, v_load, g_along, o.dt);
   // motor_output subtracts the gear's friction: the loop asks for it on top.
   const double f = m ? motor_output(*m, need - motor_output(*m, 0.0, c.v), c.v)
@@ -172,18 +173,18 @@ double servo_compliant(SeriesCompliance& c, double q_ref, double v_ref, double x
 void servo(btMultiBody& mb, const ServoTarget& ref, const std::vector<int>& links,
            const std::vector<HandJoint>& joints, const HandModel& hand, const std::vector<Eigen::Isometry3d>& T,
            const WorldOptions& o, const Drives& d) {
-  const double w = 2.0 * M_PI * o.servo.bandwidth_hz, zeta = o.servo.damping_ratio;
+  const double w = 2.0 * M_PI * d.gains.bandwidth_hz, zeta = d.gains.damping_ratio;
   for (std::size_t j = 0; j < links.size(); ++j) {
     const int jl = joints[j].link, bl = links[j];
     const double q = mb.getJointPos(bl), v = mb.getJointVel(bl);
     const MotorParams* motor = d.motors.empty() ? nullptr : &d.motors[j];
     const double g_along = joints[j].prismatic ? o.gravity.dot(T[jl].linear() * hand.links()[jl].axis) : 0.0;
     if (d.compliance && (*d.compliance)[j].mass > 0) {
-      mb.addJointTorque(bl, servo_compliant((*d.compliance)[j], ref.q(j), ref.qd(j), q, v, g_along, joints[j], motor, o));
+      mb.addJointTorque(bl, servo_compliant((*d.compliance)[j], ref.q(j), ref.qd(j), q, v, g_along, joints[j], motor, o, d.gains));
       continue;
     }
     if (!d.rows.empty() && d.rows[j]) {
-      const double v_des = velocity_demand(ref.q(j), ref.qd(j), q, joints[j].velocity, motor, o);
+      const double v_des = velocity_demand(ref.q(j), ref.qd(j), q, joints[j].velocity, motor, d.gains);
       mb.addJointTorque(bl, drive_motor(*d.rows[j], *motor, v_des, v, velocity_loop_gain(o), o.dt));
       continue;
     }
@@ -574,6 +575,7 @@ void World::reset() {
   build();
   steps_ = 0;
   bounced_ = false;
+  hand_impedance_ = {};
   set_arm_state(options_.arm_q_initial);
   set_hand_state(options_.q_initial);
   const Release& r = options_.release;
@@ -591,10 +593,11 @@ void World::step(int n) {
     static const std::vector<double> none;
     static InputShaper pass_through;
     servo(mb, advance(reference_, pass_through, options_.dt), joint_link_, hand_.joints(), hand_, T, options_,
-          {hand_motors_, bt_->hand_motor_rows, none, nullptr});
+          {hand_motors_, bt_->hand_motor_rows, none, nullptr, hand_gains()});
     if (hand_.n_arm_joints() > 0)
       servo(mb, advance(arm_reference_, arm_shaper_, options_.dt), arm_link_, hand_.arm_joints(), hand_, T, options_,
-            {arm_motors_, bt_->arm_motor_rows, arm_added_mass_, &arm_compliance_});
+            {arm_motors_, bt_->arm_motor_rows, arm_added_mass_, &arm_compliance_,
+             {options_.servo.bandwidth_hz, options_.servo.damping_ratio}});
     bt_->ball->applyCentralForce(bt(aerodynamic_force(options_.air, options_.ball.radius, ball_velocity(), ball_spin())));
     bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step; clears the torques
     sync_arm();
@@ -615,6 +618,21 @@ TableSurface table_surface(const BallParams& ball, const TableParams& table) {
   s.spinning_friction = ball.spinning_friction;
   s.inertia_factor = ball.inertia_factor;
   return s;
+}
+
+void World::set_hand_impedance(double bandwidth_hz, double damping_ratio) {
+  if (bandwidth_hz == 0 && damping_ratio == 0) {
+    hand_impedance_ = {};
+    return;
+  }
+  check::in_open_closed(bandwidth_hz, 0.0, max_servo_bandwidth_hz(options_.dt), "hand impedance bandwidth_hz");
+  check::positive(damping_ratio, "hand impedance damping_ratio");
+  hand_impedance_ = {bandwidth_hz, damping_ratio};
+}
+
+ServoGains World::hand_gains() const {
+  return hand_impedance_.bandwidth_hz > 0 ? hand_impedance_
+                                          : ServoGains{options_.servo.bandwidth_hz, options_.servo.damping_ratio};
 }
 
 void World::resolve_table() {

@@ -51,6 +51,13 @@ void validate(const Scenario& s) {
   if (c.preshape_open_deg < 0 || c.preshape_open_deg > 60) fail("control.preshape_open_deg", "must be in [0, 60]");
   if (c.squeeze_deg < 0 || c.squeeze_deg > 60) fail("control.squeeze_deg", "must be in [0, 60]");
   if (c.squeeze_delay < 0 || c.squeeze_delay > 0.1) fail("control.squeeze_delay", "must be in [0, 0.1] s");
+  if (!(c.close_sigma >= 0 && c.close_sigma <= 5)) fail("control.close_sigma", "must be in [0, 5]");
+  if (!(c.grasp_margin >= 0 && c.grasp_margin <= 5)) fail("control.grasp_margin", "must be in [0, 5]");
+  if (!(c.catch_bandwidth_hz >= 0 && c.catch_bandwidth_hz <= max_servo_bandwidth_hz(s.world.dt)))
+    fail("control.catch_bandwidth_hz", "must be 0 (the servo's own) or in (0, " +
+                                           std::to_string(max_servo_bandwidth_hz(s.world.dt)) + "] Hz");
+  if (!(c.catch_damping_ratio > 0 && c.catch_damping_ratio <= 20))
+    fail("control.catch_damping_ratio", "must be in (0, 20]");
   // The TOML key of the servo bandwidth is the controller's; its limit is the world's.
   const double bandwidth = s.world.servo.bandwidth_hz, max_bandwidth = max_servo_bandwidth_hz(s.world.dt);
   if (!(bandwidth > 0 && bandwidth <= max_bandwidth))

@@ -109,6 +109,7 @@ TrialDraw checked_draw(const Scenario& sc, const HandModel& hand, std::uint64_t 
 struct TrialState {
   struct Command {
     Eigen::VectorXd q, arm_q;
+    std::pair<double, double> impedance{0.0, 0.0};  // the fingers' servo (PhaseController::finger_impedance)
   };
 
   TrialState(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed)
@@ -124,7 +125,7 @@ struct TrialState {
     render_options.subframes = sc.camera.subframes;
     render_options.pixel_area = sc.camera.pixel_area;
     for (int i = 0; i < sc.control.latency_ticks + draw.extra_latency; ++i)
-      pending.push_back({plan.q_standby, controller.arm_targets()});
+      pending.push_back({plan.q_standby, controller.arm_targets(), {0.0, 0.0}});
   }
   TrialState(const TrialState&) = delete;  // render_options points at rng
   TrialState& operator=(const TrialState&) = delete;
@@ -215,14 +216,17 @@ void estimate(TrialState& s) {
     obs.t_cross = c.t;
     obs.yz_cross = c.yz;
     obs.vx_cross = c.velocity.x();
+    obs.sigma_t = c.sigma_t;
+    obs.sigma_yz = c.sigma_yz;
   }
 }
 
 // The controller's command, applied `latency_ticks` (plus the drawn extra) later.
 void act(TrialState& s) {
   const Eigen::VectorXd& q_cmd = s.controller.update(s.obs);
-  s.pending.push_back({q_cmd, s.controller.arm_targets()});
+  s.pending.push_back({q_cmd, s.controller.arm_targets(), s.controller.finger_impedance()});
   s.world.set_joint_targets(s.pending.front().q);
+  s.world.set_hand_impedance(s.pending.front().impedance.first, s.pending.front().impedance.second);
   if (s.n_arm > 0) s.world.set_arm_targets(s.pending.front().arm_q);
   s.pending.pop_front();
 }

@@ -10,6 +10,7 @@ using namespace ndacatch;
 using ndacatch::test::nda;
 using ndacatch::test::paper;
 using ndacatch::test::paper_plan;
+using ndacatch::test::predictive_plan;
 
 TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
   PhaseController c(paper_plan(), nda(), paper().control);
@@ -45,4 +46,102 @@ TEST(PhaseController, LinesTriggerThePhasesAndPickTheNearestCandidate) {
   }
   EXPECT_EQ(c.phase(), Phase::Holding);
   EXPECT_NEAR(c.events().t_close, c.events().t_arrival - paper().control.close_lead, 1.1e-3);
+}
+
+namespace {
+// A predictive observation: the ball at x on the plane, and a prediction of
+// its crossing at (t_cross, yz) with the given spread.
+BallObservation predicted(double t, double x, double t_cross, Eigen::Vector2d yz, double sigma_t = 0.002,
+                          Eigen::Vector2d sigma_yz = Eigen::Vector2d(0.004, 0.002)) {
+  BallObservation o;
+  o.found = true;
+  o.t = t;
+  o.position = Eigen::Vector3d(x, yz.x(), yz.y());
+  o.prediction_valid = true;
+  o.t_cross = t_cross;
+  o.yz_cross = yz;
+  o.vx_cross = -2.0;
+  o.sigma_t = sigma_t;
+  o.sigma_yz = sigma_yz;
+  return o;
+}
+
+// Flies a predictive controller along x = 0.5 - 2 t toward the crossing at
+// t = 0.215 s, (y, z) = yz, and returns it once past line 2.
+PhaseController fly_to_line2(ControlSettings settings, const Eigen::Vector2d& yz) {
+  PhaseController c(predictive_plan(), nda(), settings, Mode::Predictive);
+  double t = 0;
+  for (double x = 0.5; x > 0.14; x -= 0.002, t += 1e-3) c.update(predicted(t, x, 0.215, yz));
+  return c;
+}
+}  // namespace
+
+TEST(PhaseController, GraspMarginPicksTheHighestSigmaWithinThePredictedSpread) {
+  const Eigen::Vector2d yz(0.012, 0.003);
+  const CatchPlan& plan = predictive_plan();
+  ControlSettings s = paper().control;
+  const int nearest = fly_to_line2(s, yz).events().candidate;
+  s.grasp_margin = 2.0;
+  const int chosen = fly_to_line2(s, yz).events().candidate;
+  ASSERT_GE(nearest, 0);
+  ASSERT_GE(chosen, 0);
+  // The nearest, by brute force over the feasible candidates.
+  double d_min = INFINITY;
+  for (const auto& c : plan.candidates)
+    if (c.feasible) d_min = std::min(d_min, std::hypot(c.y_c - yz.x(), c.z_c - yz.y()));
+  EXPECT_NEAR(std::hypot(plan.candidates[nearest].y_c - yz.x(), plan.candidates[nearest].z_c - yz.y()), d_min, 1e-12);
+  // The margin's choice: no feasible candidate inside the 2-sigma ellipse has a larger sigma.
+  const auto inside = [&](const CatchCandidate& c) {
+    return std::hypot((c.y_c - yz.x()) / 0.008, (c.z_c - yz.y()) / 0.004) <= 1.0 + 1e-12;
+  };
+  EXPECT_TRUE(inside(plan.candidates[chosen])) << plan.candidates[chosen].y_c << " " << plan.candidates[chosen].z_c
+                                               << " nearest " << plan.candidates[nearest].y_c << " "
+                                               << plan.candidates[nearest].z_c;
+  EXPECT_GE(plan.candidates[chosen].sigma, plan.candidates[nearest].sigma);
+  for (const auto& c : plan.candidates)
+    if (c.feasible && inside(c)) EXPECT_LE(c.sigma, plan.candidates[chosen].sigma);
+}
+
+TEST(PhaseController, CloseSigmaStartsTheClosingThatManySigmasEarlier) {
+  for (const double k : {0.0, 2.0}) {
+    ControlSettings s = paper().control;
+    s.close_sigma = k;
+    PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
+    double t = 0.181;
+    for (; c.phase() == Phase::Catching; t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0.0, 0.0}));
+    EXPECT_NEAR(c.events().t_close, 0.215 - s.close_lead - k * 0.002, 1.01e-3) << k;
+    EXPECT_NEAR(c.events().sigma_arrival, 0.002, 1e-15);
+  }
+}
+
+TEST(PhaseController, ReplanningWhileClosingFollowsTheLatestPrediction) {
+  for (const bool replan : {false, true}) {
+    ControlSettings s = paper().control;
+    s.replan_while_closing = replan;
+    PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
+    const int before = c.events().candidate;
+    double t = 0.181;
+    // Closing starts; then the prediction moves 20 mm up and 2 ms later.
+    for (; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0.0, 0.0}));
+    c.update(predicted(t, 0.5 - 2 * t, 0.217, {0.0, 0.02}));
+    if (replan) {
+      EXPECT_NE(c.events().candidate, before);
+      EXPECT_NEAR(predictive_plan().candidates[c.events().candidate].z_c, 0.02, 1e-9);
+      EXPECT_EQ(c.targets(), predictive_plan().candidates[c.events().candidate].q_goal);
+      EXPECT_DOUBLE_EQ(c.events().t_arrival, 0.217);
+    } else {
+      EXPECT_EQ(c.events().candidate, before);
+      EXPECT_DOUBLE_EQ(c.events().t_arrival, 0.215);
+    }
+  }
+}
+
+TEST(PhaseController, FingerImpedanceStartsWithTheClosing) {
+  ControlSettings s = paper().control;
+  s.catch_bandwidth_hz = 15.0;
+  s.catch_damping_ratio = 2.0;
+  PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
+  EXPECT_EQ(c.finger_impedance(), std::make_pair(0.0, 0.0));  // not yet closing: the servo's own
+  for (double t = 0.181; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
+  EXPECT_EQ(c.finger_impedance(), std::make_pair(15.0, 2.0));
 }

@@ -268,3 +268,39 @@ TEST(World, AbsurdBallStatesAreRejectedNotTurnedIntoNaN) {
   big.ball.radius = 8e77;
   EXPECT_THROW(World(nda(), big), std::invalid_argument);
 }
+
+TEST(World, HandImpedanceSetsTheFingersStiffness) {
+  // Held still against gravity, the ideal world's PD law tau = I (w^2 e + ...)
+  // leaves a static error e = tau_g / (I w^2): half the bandwidth, four
+  // times the error (while the sag is small enough to leave tau_g and I as they are).
+  const auto sag = [](double bandwidth_hz) {
+    World w(nda(), open_air());
+    if (bandwidth_hz > 0) w.set_hand_impedance(bandwidth_hz, 1.0);
+    const Eigen::VectorXd q = w.q();  // the middle of the ranges: no finger touches another
+    w.set_joint_targets(q);
+    w.step(400);
+    return (w.q() - q).eval();
+  };
+  const Eigen::VectorXd stiff = sag(0), soft = sag(20.0);
+  const double base = World(nda(), open_air()).options().servo.bandwidth_hz;
+  Eigen::Index j;
+  stiff.cwiseAbs().maxCoeff(&j);
+  ASSERT_GT(std::abs(stiff(j)), 1e-4);
+  EXPECT_NEAR(soft(j) / stiff(j), std::pow(base / 20.0, 2), 0.05 * std::pow(base / 20.0, 2));
+  EXPECT_EQ(sag(base), stiff);  // the servo's own gains, set explicitly: the same run
+}
+
+TEST(World, HandImpedanceRejectsImpossibleGainsAndResets) {
+  World w(nda(), open_air());
+  EXPECT_THROW(w.set_hand_impedance(-1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(w.set_hand_impedance(1e4, 1.0), std::invalid_argument);
+  EXPECT_THROW(w.set_hand_impedance(10.0, 0.0), std::invalid_argument);
+  w.set_hand_impedance(10.0, 2.0);
+  EXPECT_EQ(w.hand_gains().bandwidth_hz, 10.0);
+  EXPECT_EQ(w.hand_gains().damping_ratio, 2.0);
+  w.set_hand_impedance(0.0, 0.0);
+  EXPECT_EQ(w.hand_gains().bandwidth_hz, w.options().servo.bandwidth_hz);
+  w.set_hand_impedance(10.0, 2.0);
+  w.reset();
+  EXPECT_EQ(w.hand_gains().bandwidth_hz, w.options().servo.bandwidth_hz);
+}

@@ -58,6 +58,21 @@ TEST(Scenario, BadFilesAreClearErrors) {
   // Rejected at load, naming the key (the world would reject it at the first trial, without it).
   EXPECT_NE(message("[ball]\nrolling_friction = -1.0").find("ball.rolling_friction"), std::string::npos);
   EXPECT_THROW(load_scenario_file("/nonexistent.toml"), std::invalid_argument);
+  // The catching levers.
+  EXPECT_NE(message("[control]\nclose_sigma = -1").find("control.close_sigma"), std::string::npos);
+  EXPECT_NE(message("[control]\ngrasp_margin = 9").find("control.grasp_margin"), std::string::npos);
+  EXPECT_NE(message("[control]\ncatch_bandwidth_hz = 1e4").find("control.catch_bandwidth_hz"), std::string::npos);
+  EXPECT_NE(message("[control]\ncatch_damping_ratio = 0").find("control.catch_damping_ratio"), std::string::npos);
+  EXPECT_NE(message("[control]\nreplan_while_closing = 1").find("control.replan_while_closing: must be true or false"),
+            std::string::npos);
+  const Scenario levers = load_scenario_string(
+      "[control]\nclose_sigma = 1.5\nreplan_while_closing = true\ngrasp_margin = 2\ncatch_bandwidth_hz = 20\n"
+      "catch_damping_ratio = 2");
+  EXPECT_EQ(levers.control.close_sigma, 1.5);
+  EXPECT_TRUE(levers.control.replan_while_closing);
+  EXPECT_EQ(levers.control.grasp_margin, 2.0);
+  EXPECT_EQ(levers.control.catch_bandwidth_hz, 20.0);
+  EXPECT_EQ(levers.control.catch_damping_ratio, 2.0);
 }
 
 TEST(Trial, IdealNominalThrowIsCaughtWithThePlannedGrasp) {

@@ -18,6 +18,23 @@ struct ControlSettings {
   // farther than this from every candidate the hand can reach from the arm's
   // limits is out of reach (the hand does not try).
   double reach_tolerance = 0.006;  // m
+
+  // Catching levers beyond the seed (predictive and arm modes; docs/catching.md).
+  // All off by default. Closing starts close_sigma standard deviations of the
+  // predicted arrival time earlier than close_lead alone says.
+  double close_sigma = 0.0;
+  // Keep re-aiming (candidate and arrival time) from the latest prediction
+  // while the fingers close, until the squeeze.
+  bool replan_while_closing = false;
+  // Grasp choice with a margin: among the candidates within grasp_margin
+  // standard deviations of the predicted crossing (and never nearer than the
+  // nearest candidate), the one with the highest sigma. 0: the nearest.
+  double grasp_margin = 0.0;
+  // Finger impedance from the closing on: the fingers' servo bandwidth (Hz)
+  // and damping ratio, so the ball's impact is taken by a softer, more damped
+  // finger. 0: the servo's own.
+  double catch_bandwidth_hz = 0.0;
+  double catch_damping_ratio = 1.0;
 };
 
 }  // namespace ndacatch

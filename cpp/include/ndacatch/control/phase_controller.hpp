@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <string>
+#include <utility>
 
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
@@ -54,6 +55,8 @@ struct BallObservation {
   double t_cross = NAN;
   Eigen::Vector2d yz_cross = Eigen::Vector2d::Constant(NAN);
   double vx_cross = NAN;  // m/s at the crossing
+  double sigma_t = NAN;   // 1 sigma of t_cross (s)
+  Eigen::Vector2d sigma_yz = Eigen::Vector2d::Constant(NAN);  // 1 sigma of yz_cross (m)
 };
 
 struct ControllerEvents {
@@ -62,6 +65,7 @@ struct ControllerEvents {
   double vx_line2 = NAN;          // measured horizontal velocity at line 2 (m/s)
   double y_pred = NAN, z_pred = NAN;  // predictive: the last prediction used (m)
   double t_arrival = NAN;         // predicted arrival at line 3 (s)
+  double sigma_arrival = NAN;     // predictive: its 1 sigma (s)
   int candidate_line1 = -1, candidate = -1;
   // Arm mode.
   double reach_error = NAN;  // distance (m) of the chosen candidate from the predicted crossing
@@ -83,6 +87,9 @@ class PhaseController {
   const ControllerEvents& events() const { return events_; }
   const Eigen::VectorXd& targets() const { return targets_; }
   const Eigen::VectorXd& arm_targets() const { return arm_targets_; }  // n_arm_joints (home outside arm mode)
+  // From the closing on, with settings.catch_bandwidth_hz > 0: the fingers'
+  // servo bandwidth and damping ratio; else (0, 0), the servo's own.
+  std::pair<double, double> finger_impedance() const;
   // The configuration the hand is meant to have reached before the ball arrives.
   const Eigen::VectorXd& preshape() const { return preshape_; }
 
@@ -90,12 +97,15 @@ class PhaseController {
   bool predictive() const { return predicts(mode_); }
   bool with_arm() const { return mode_ == Mode::Arm; }
   int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
+  // Predictive: the nearest, or with a grasp margin the best sigma within the spread.
+  int chosen_candidate(const Eigen::Vector2d& yz, const Eigen::Vector2d& sigma_yz) const;
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
   bool predicted_past(const BallObservation& m, double line) const;  // the prediction says: crossed it
   void retarget(int candidate);  // pre-shape toward that candidate's theta_goal
   Eigen::Vector2d place_arm(const Eigen::Vector2d& yz);  // arm mode: returns yz relative to the arm
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
   double velocity_x() const;
+  double close_lead() const;  // close_lead, plus close_sigma of the arrival's uncertainty
 
   const CatchPlan& plan_;
   const HandModel& hand_;

@@ -52,6 +52,11 @@ struct Release {
   Eigen::Vector3d spin{0.0, -2.0 / 0.031, 0.0};
 };
 
+// A position loop's gains: its bandwidth (Hz) and damping ratio.
+struct ServoGains {
+  double bandwidth_hz = 0.0, damping_ratio = 0.0;
+};
+
 struct ServoParams {
   // Joint-1 acceleration limit from docs/nda_hand.md (180 deg in 0.3 s); the
   // flexion joints are lighter and get there ten times faster.
@@ -161,6 +166,11 @@ class World {
   void set_joint_targets(const Eigen::VectorXd& q);  // followed within the limits
   void set_hand_state(const Eigen::VectorXd& q);     // teleport, at rest
   const JointReference& reference() const { return reference_; }
+  // The fingers' position loop from now on (an impedance the controller
+  // chooses: a lower bandwidth is a softer finger); (0, 0): the options'.
+  // Throws for a bandwidth outside (0, max_servo_bandwidth_hz] or a damping ratio <= 0.
+  void set_hand_impedance(double bandwidth_hz, double damping_ratio);
+  ServoGains hand_gains() const;
   // The arm carrying the hand (none for a hand alone): servoed like the fingers.
   Eigen::VectorXd arm_q() const;
   Eigen::VectorXd arm_qd() const;
@@ -195,6 +205,7 @@ class World {
   std::vector<double> arm_added_mass_;                 // per arm joint: the stage's mass beyond the URDF's
   InputShaper arm_shaper_;                             // passes through unless the mode is shaped for
   std::vector<SeriesCompliance> arm_compliance_;       // per arm joint (mass 0: rigid)
+  ServoGains hand_impedance_;  // bandwidth 0: the options' servo
   long steps_ = 0;
   bool bounced_ = false;  // the first table impact happened
 };
