@@ -133,3 +133,7 @@ __all__ = [
     "robust_grasp_quality",
     "synergy_jacobian",
 ]
+
+from ndacatch.envs import register_envs as _register_envs
+
+_register_envs()  # ndacatch/Catch-v0 for gymnasium.make, when gymnasium is installed

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <deque>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/estimation/ball_estimator.hpp"
@@ -218,10 +220,13 @@ void estimate(TrialState& s) {
   }
 }
 
-// The controller's command, applied `latency_ticks` (plus the drawn extra) later.
-void act(TrialState& s) {
+// The controller's command, or the caller's in its place (q and arm_q both
+// given), applied `latency_ticks` (plus the drawn extra) later. The
+// controller decides either way: the referee reads its plan.
+void act(TrialState& s, const Eigen::VectorXd* q, const Eigen::VectorXd* arm_q) {
   const Eigen::VectorXd& q_cmd = s.controller.update(s.obs);
-  s.pending.push_back({q_cmd, s.controller.arm_targets()});
+  if (q) s.pending.push_back({*q, *arm_q});
+  else s.pending.push_back({q_cmd, s.controller.arm_targets()});
   s.world.set_joint_targets(s.pending.front().q);
   if (s.n_arm > 0) s.world.set_arm_targets(s.pending.front().arm_q);
   s.pending.pop_front();
@@ -322,18 +327,49 @@ Trial::~Trial() = default;
 
 bool Trial::tick() {
   if (done()) return false;
+  begin_tick();
+  return end_tick();
+}
+
+void Trial::begin_tick() {
+  if (done()) throw std::logic_error("begin_tick: the trial has ended");
+  if (mid_tick_) throw std::logic_error("begin_tick: this tick has begun already (end_tick first)");
   TrialState& s = *state_;
   const bool timing = options_.time_stages;
   StageTimes& times = partial_.times;
   timed(timing, times.physics, [&] { step(s); });
   sense(s, timing, times);
-  timed(timing, times.control, [&] {
-    estimate(s);
-    act(s);
-  });
+  const auto t0 = Clock::now();
+  estimate(s);
+  estimate_us_ = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  mid_tick_ = true;
+}
+
+bool Trial::end_tick() { return finish_tick(nullptr, nullptr); }
+
+bool Trial::end_tick(const Eigen::VectorXd& q_target, const Eigen::VectorXd& arm_target) {
+  const TrialState& s = *state_;
+  if (q_target.size() != s.shown_hand.n_joints() || !q_target.allFinite())
+    throw std::invalid_argument("q_target must have " + std::to_string(s.shown_hand.n_joints()) +
+                                " finite values, got " + std::to_string(q_target.size()));
+  if (arm_target.size() != s.n_arm || !arm_target.allFinite())
+    throw std::invalid_argument("arm_target must have " + std::to_string(s.n_arm) + " finite values, got " +
+                                std::to_string(arm_target.size()));
+  return finish_tick(&q_target, &arm_target);
+}
+
+bool Trial::finish_tick(const Eigen::VectorXd* q_target, const Eigen::VectorXd* arm_target) {
+  if (!mid_tick_) throw std::logic_error("end_tick: no tick has begun (begin_tick first)");
+  TrialState& s = *state_;
+  const auto t0 = Clock::now();
+  act(s, q_target, arm_target);
+  if (options_.time_stages)
+    partial_.times.control.push_back(estimate_us_ +
+                                     std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   if (options_.log) record(s, tick_, partial_.log);
   decided_ = judge(s);
   ++tick_;
+  mid_tick_ = false;
   return !done();
 }
 
@@ -352,6 +388,24 @@ const World& Trial::world() const { return state_->world; }
 World& Trial::world() { return state_->world; }
 const PhaseController& Trial::controller() const { return state_->controller; }
 const BallObservation& Trial::observation() const { return state_->obs; }
+int Trial::cameras() const { return static_cast<int>(state_->eyes.size()); }
+
+namespace {
+int checked_camera(int camera, int cameras) {
+  if (camera < 0 || camera >= cameras)
+    throw std::invalid_argument("camera must be in [0, " + std::to_string(cameras) + "), got " +
+                                std::to_string(camera));
+  return camera;
+}
+}  // namespace
+
+const std::vector<std::uint8_t>& Trial::image(int camera) const {
+  return state_->eyes[checked_camera(camera, cameras())].image;
+}
+const Camera& Trial::camera(int camera) const { return state_->eyes[checked_camera(camera, cameras())].camera; }
+const BallMeasurement& Trial::measurement(int camera) const {
+  return state_->eyes[checked_camera(camera, cameras())].m;
+}
 
 TrialResult run_trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed,
                       const TrialOptions& opt) {

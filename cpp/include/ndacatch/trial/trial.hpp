@@ -78,6 +78,8 @@ struct TrialState;  // trial.cpp: the world, cameras, estimator, controller and 
 class World;
 class PhaseController;
 struct BallObservation;
+struct BallMeasurement;
+class Camera;
 
 // One trial advanced a tick at a time: what run_trial runs to the end, for
 // callers that step it themselves (environments, phases after the catch).
@@ -94,6 +96,19 @@ class Trial {
   // One 1 kHz tick (physics, sensing, estimate, command, record, judge);
   // false once the outcome is decided or the scenario's duration has run out.
   bool tick();
+  // tick() in two halves, for callers that command the hand themselves
+  // (environments): begin_tick() steps the world and senses it (this tick's
+  // observation() and images are then ready); end_tick() applies a command,
+  // records and judges, and returns what tick() returns. Without targets it
+  // applies the phase controller's, so begin_tick(); end_tick(); is tick().
+  // The controller decides in both cases: the referee judges readiness (late,
+  // lost_track, out_of_reach) against its plan, as in run_trial. A caller's
+  // targets (n_joints, and n_arm_joints for the arm) reach the servos after
+  // the same latency as the controller's; the world follows them within the
+  // joint limits.
+  void begin_tick();
+  bool end_tick();
+  bool end_tick(const Eigen::VectorXd& q_target, const Eigen::VectorXd& arm_target);
   bool done() const;
   int ticks() const;  // ticks run so far
 
@@ -104,13 +119,25 @@ class Trial {
   World& world();
   const PhaseController& controller() const;
   const BallObservation& observation() const;  // this tick's, as the controller saw it
+  // The cameras (1, or the stereo pair of the predictive modes): each one's
+  // nominal model (what the tracker uses; the images come through it with the
+  // drawn calibration error), this tick's image (row-major, width * height *
+  // channels bytes) and what the tracker measured in it.
+  int cameras() const;
+  const Camera& camera(int camera) const;
+  const std::vector<std::uint8_t>& image(int camera) const;
+  const BallMeasurement& measurement(int camera) const;
 
  private:
   std::unique_ptr<TrialState> state_;
   TrialResult partial_;  // seed, draw, logs and stage times as they grow
   TrialOptions options_;
+  bool finish_tick(const Eigen::VectorXd* q_target, const Eigen::VectorXd* arm_target);
+
   int n_ticks_ = 0, tick_ = 0;
   bool decided_ = false;
+  bool mid_tick_ = false;    // between begin_tick() and end_tick()
+  double estimate_us_ = 0;  // begin_tick()'s share of the control stage (timing)
 };
 
 // The plan must come from plan_catch_grasps(hand, planner_options(scenario)).
