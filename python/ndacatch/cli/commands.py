@@ -168,6 +168,7 @@ def cmd_catch(args) -> int:
 
     # The built-in default is caught by the best fixed-hand method; a file keeps its own mode.
     mode = args.mode or (DEFAULT_CATCH_MODE if args.scenario is None else None)
+    record = _recorder() if args.rrd else None  # before the throw: a missing extra fails at once
     try:
         scenario = catching.load_scenario(args.scenario)
         if mode:
@@ -193,7 +194,22 @@ def cmd_catch(args) -> int:
     if rates:
         print(format_rates(rates))
     print(f"wrote {', '.join(str(out / w) for w in written)}")
+    if record is not None:
+        Path(args.rrd).parent.mkdir(parents=True, exist_ok=True)
+        record(scenario, args.seed, args.rrd)
+        print(f"wrote {args.rrd} (open with: rerun {args.rrd})")
     return 0
+
+
+def _recorder():
+    """`catch --rrd FILE`: the function that records the same throw again, if rerun-sdk is installed."""
+    try:
+        import rerun  # noqa: PLC0415, F401
+
+        from ndacatch.catching.recording import record_trial  # noqa: PLC0415
+    except ImportError as err:
+        raise CliError(f"--rrd needs rerun-sdk: pip install 'ndacatch[rerun]' ({err})") from err
+    return record_trial
 
 
 def cmd_campaign(args) -> int:
@@ -265,6 +281,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="override the scenario's mode (default: the file's; the built-in paper.toml: predictive)")
     p.add_argument("--out", default="out/catch", help="output directory (default out/catch)")
     p.add_argument("--no-plots", action="store_true", help="only trial.json")
+    p.add_argument("--rrd", metavar="FILE", help="also write the throw as a Rerun recording (needs rerun-sdk)")
     p.set_defaults(func=cmd_catch)
 
     p = sub.add_parser("campaign", help="many throws of a scenario: records, summary, report")
