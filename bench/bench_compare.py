@@ -59,6 +59,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
     timing (the per-tick figures) and bare (the wall time per tick); then the pybullet scene
     runs the same ticks. `ticks` caps the ticks per trial (both sides get the same ones).
     """
+    import bench_mujoco  # noqa: PLC0415
     import bench_pybullet  # noqa: PLC0415
     from ndacatch import catching  # noqa: PLC0415
     from ndacatch.data import NDA_HAND_URDF  # noqa: PLC0415
@@ -79,6 +80,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
     nd_ticks = pb_ticks = 0
     pb_info = []
     outcomes = []
+    logged_runs = []  # (logs, ticks) of each throw, replayed by the MuJoCo side
     bar = None
     for i in range(trials):
         logged = catching.run_trial(scenario, seed + i, log=True)
@@ -93,6 +95,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
         nd_wall += time.perf_counter() - t0
         nd_ticks += len(logged.t)  # the bare run's wall covers the whole trial
         outcomes.append(bare.outcome.name)
+        logged_runs.append((logged, n))
         if why is None:
             resync = bench_pybullet.after_bounce(logged.ball_true, params["ball"]["radius"])
             r = bench_pybullet.run_ticks(params, NDA_HAND_URDF, logged.q_target[:n], logged.q[0], bar, resync)
@@ -115,7 +118,8 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
 
     res = {"scenario": scenario.name, "trials": trials, "seed": seed, "ticks_per_trial": ticks,
            "camera": f"{scenario.camera['width']}x{scenario.camera['height']}",
-           "ndacatch": block(nd, nd_wall, nd_ticks), "ndacatch_outcomes": outcomes}
+           "ndacatch": block(nd, nd_wall, nd_ticks), "ndacatch_outcomes": outcomes,
+           "mujoco": bench_mujoco.physics_block(scenario, logged_runs, NDA_HAND_URDF)}
     if why is not None:
         res["pybullet"] = {"not_run": why}
         return res
@@ -237,7 +241,9 @@ def to_markdown(r: dict, command: str) -> str:
                   "The same formulas in `bench/numpy_reference.py` (numpy + SciPy), timed per call "
                   "(medians of 15 repeats).", "", "```", bench_grasp.format_table(r["grasp"]), "```", ""]
     if "sim" in r:
-        lines += _sim_markdown(r["sim"])
+        import bench_mujoco  # noqa: PLC0415
+
+        lines += _sim_markdown(r["sim"]) + bench_mujoco.markdown(r["sim"])
     if "campaign" in r:
         lines += ["## Campaign throughput", "",
                   "`run_campaign` on the paper scenario into a fresh directory, in a fresh process, timed from "

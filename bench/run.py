@@ -4,7 +4,7 @@
     .venv/bin/python bench/run.py --suite sim --quick    # one tick against pybullet + OpenCV
     .venv/bin/python bench/run.py --suite all --out docs/benchmarks.md   # ~30 min
 
-Suites: grasp (bench_grasp), sim (bench_compare, bench_pybullet), campaign and memory
+Suites: grasp (bench_grasp), sim (bench_compare, bench_pybullet, bench_mujoco), campaign and memory
 (bench_campaign), all. The C++ side of the grasp suite is build/py/ndacatch_bench_core; the
 pybullet side of sim needs the bench extra (`.venv/bin/pip install pybullet opencv-python-headless`). Figures, not
 pass/fail; the long-run memory test is bench/reliability.py.
