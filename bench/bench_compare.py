@@ -59,8 +59,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
     timing (the per-tick figures) and bare (the wall time per tick); then the pybullet scene
     runs the same ticks. `ticks` caps the ticks per trial (both sides get the same ones).
     """
-    import bench_mujoco  # noqa: PLC0415
-    import bench_pybullet  # noqa: PLC0415
+    import bench_mujoco, bench_pybullet  # noqa: PLC0415, E401
     from ndacatch import catching  # noqa: PLC0415
     from ndacatch.data import NDA_HAND_URDF  # noqa: PLC0415
 
@@ -79,8 +78,7 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
     nd_wall = pb_wall = 0.0
     nd_ticks = pb_ticks = 0
     pb_info = []
-    outcomes = []
-    logged_runs = []  # (logs, ticks) of each throw, replayed by the MuJoCo side
+    outcomes, logged_runs = [], []  # logged_runs: (logs, ticks) of each throw, replayed by the MuJoCo side
     bar = None
     for i in range(trials):
         logged = catching.run_trial(scenario, seed + i, log=True)
