@@ -4,8 +4,10 @@
     .venv/bin/python bench/bench_gym.py --steps 2000 --envs 16
 
 Prints, for the realistic paper.toml in paper mode (one camera) and predictive mode (the stereo
-pair): the C++ trial alone (run_trial's ticks per second: the ceiling), CatchEnv stepped from a
-Python loop (a fixed action; and through gymnasium.make's wrappers), and CatchVectorEnv stepped
+pair): the C++ trial alone (run_trial's ticks per second over seeds 100-102: the ceiling), CatchEnv
+driven by ScriptedCatcher over the same seeds (the same ticks, plus the env's and the policy's
+Python), CatchEnv stepped from a Python loop with a fixed action (its own trajectories; and
+through gymnasium.make's wrappers), and CatchVectorEnv stepped
 with 1 and 2 threads (env steps per second = num_envs x steps per second). Episodes restart as
 they end, so every figure includes the resets. Each figure is given per wall second and per CPU
 second of the process (`time.process_time`, all its threads): on a machine shared with other
@@ -64,6 +66,21 @@ def env_steps_per_s(env, steps: int) -> tuple[float, float]:
         if terminated or truncated:
             env.reset(seed=seed)
             seed += 1
+    return rate.stop(steps)
+
+
+def scripted_steps_per_s(env, seeds) -> tuple[float, float]:
+    """Steps per second of whole episodes driven by ScriptedCatcher: run_trial's own ticks (the
+    same trajectories as cpp_ticks_per_s on the same seeds), plus the policy's Python."""
+    from ndacatch.envs import ScriptedCatcher  # noqa: PLC0415
+
+    policy, steps, rate = ScriptedCatcher(env), 0, Rate()
+    for seed in seeds:
+        obs, _ = env.reset(seed=seed)
+        terminated = False
+        while not terminated:
+            obs, _, terminated, _, _ = env.step(policy(obs))
+            steps += 1
     return rate.stop(steps)
 
 
@@ -127,18 +144,19 @@ def main(argv=None) -> int:
         scenario = nc.load_scenario().with_mode(mode)
         nc.run_trial(scenario, 0, log=False)  # the plan and first-call costs out of the figures
         cpp = cpp_ticks_per_s(scenario, range(100, 103))
+        scripted = scripted_steps_per_s(CatchEnv(scenario), range(100, 103))
         raw = env_steps_per_s(CatchEnv(scenario), args.steps)
         made = env_steps_per_s(gymnasium.make(ENV_ID, scenario=scenario), args.steps)
         vec = [vector_steps_per_s(CatchVectorEnv(args.envs, scenario, threads=t), max(args.steps // args.envs, 50))
                for t in (1, 2)]
-        rows.append((mode, cpp, raw, made, *vec))
+        rows.append((mode, cpp, scripted, raw, made, *vec))
         stages.append((mode, stage_medians(scenario, 100), python_overhead_us(CatchEnv(scenario)),
                        python_overhead_us(gymnasium.make(ENV_ID, scenario=scenario))))
     print(f"load after:  {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print("steps per second, wall / CPU (process time of all threads):\n")
-    print(f"| mode | C++ run_trial ticks/s | CatchEnv Python loop | via gymnasium.make | "
-          f"CatchVectorEnv({args.envs}), 1 thread | 2 threads |")
-    print("|---|---|---|---|---|---|")
+    print(f"| mode | C++ run_trial ticks/s | CatchEnv + ScriptedCatcher, same seeds | CatchEnv, fixed action | "
+          f"via gymnasium.make | CatchVectorEnv({args.envs}), fixed action, 1 thread | 2 threads |")
+    print("|---|---|---|---|---|---|---|")
     for mode, *figures in rows:
         print(f"| {mode} | " + " | ".join(f"{w:,.0f} / {c:,.0f}" for w, c in figures) + " |")
     print("\nwhere a step's time goes, us: the median stages of run_trial(time_stages=True, seed 100) and the "
