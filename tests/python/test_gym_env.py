@@ -210,3 +210,15 @@ def test_import_ndacatch_works_without_gymnasium():
             "try:\n    ndacatch.envs.CatchEnv\nexcept ImportError as e:\n    print('ImportError', e)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.startswith("ImportError ndacatch.envs.CatchEnv needs gymnasium")
+
+
+def test_the_example_runs_and_the_scripted_catcher_catches_what_run_trial_does():
+    from pathlib import Path  # noqa: PLC0415
+
+    example = Path(__file__).resolve().parents[2] / "examples" / "gym_catch.py"
+    out = subprocess.run([sys.executable, str(example)], capture_output=True, text=True, check=True,
+                         timeout=600).stdout
+    scenario = nc.load_scenario().with_mode("predictive")
+    for seed in (1, 2, 3):
+        assert f"scripted catcher, seed {seed}: {nc.run_trial(scenario, seed, log=False).outcome.name} " in out
+    assert "random targets,   seed 3:" in out and "vector env, 8 sub-envs for 1200 steps:" in out
