@@ -148,14 +148,16 @@ def main(argv=None) -> int:
             record_rates(path, summaries, args.seed,
                          f".venv/bin/python tools/realism_ablation.py --rows '{DEFAULT_ROW}' --rates {args.rates}")
     (out / "ablation.json").write_text(json.dumps(results, indent=1))
-    (out / "ablation.md").write_text(markdown(results, args))
-    print(markdown(results, args))
+    note = (f"{args.trials} throws per cell ({max(args.trials, args.rates)} for the default), seeds from "
+            f"{args.seed}; `.venv/bin/python tools/realism_ablation.py --trials {args.trials} --rates {args.rates}`")
+    table_md = markdown(results, args.modes.split(","), note)
+    (out / "ablation.md").write_text(table_md)
+    print(table_md)
     return 0
 
 
-def markdown(results: dict, args) -> str:
-    """The ablation table: caught % and Wilson 95 % interval per row and mode."""
-    modes = args.modes.split(",")
+def markdown(results: dict, modes: list[str], note: str) -> str:
+    """The ablation table: caught % and Wilson 95 % interval per row and mode, then `note`."""
     lines = ["| world | " + " | ".join(modes) + " |", "|---|" + "---|" * len(modes)]
     for row, by_mode in results.items():
         cells = []
@@ -168,8 +170,7 @@ def markdown(results: dict, args) -> str:
             cells.append(f"{100 * r['caught'] / r['trials']:.1f} % ({100 * lo:.1f}-{100 * hi:.1f})")
         lines.append(f"| {row} | " + " | ".join(cells) + " |")
     lines.append("")
-    lines.append(f"{args.trials} throws per cell ({max(args.trials, args.rates)} for the default), seeds from "
-                 f"{args.seed}; `.venv/bin/python tools/realism_ablation.py --trials {args.trials} --rates {args.rates}`")
+    lines.append(note)
     return "\n".join(lines) + "\n"
 
 

@@ -12,7 +12,8 @@
 namespace py = pybind11;
 using namespace ndacatch;
 
-void init_trial(py::module_& m) {
+namespace {
+void init_outcome(py::module_& m) {
   py::native_enum<Outcome>(m, "Outcome", "enum.Enum",
                            "How a catching trial ended (see ndacatch/trial/referee.hpp); .name is its JSON string.")
       .value("caught", Outcome::Caught, "Held by two fingers, the thumb among them, hold_time after first contact.")
@@ -24,6 +25,11 @@ void init_trial(py::module_& m) {
       .value("out_of_reach", Outcome::OutOfReach, "Arm mode: no reachable grasp near the predicted crossing.")
       .value("slipped", Outcome::Slipped, "Held by the thumb and another finger, then lost before the judging time.")
       .finalize();
+}
+}  // namespace
+
+void init_trial(py::module_& m) {
+  init_outcome(m);
 
   py::class_<TrialDraw>(m, "TrialDraw", "What one trial drew from its seed (the scenario's perturbations).")
       .def_readonly("lateral_velocity", &TrialDraw::lateral_velocity, "m/s along y at the bounce.")

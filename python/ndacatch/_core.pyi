@@ -1448,7 +1448,7 @@ class Scenario:
     @property
     def control(self) -> dict:
         """
-        The controller's settings.
+        The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, catch_bandwidth_hz and catch_damping_ratio: docs/catching.md).
         """
     @property
     def duration(self) -> float:
@@ -1511,6 +1511,7 @@ class Outcome(enum.Enum):
     lost_track: typing.ClassVar[Outcome]
     missed: typing.ClassVar[Outcome]
     out_of_reach: typing.ClassVar[Outcome]
+    slipped: typing.ClassVar[Outcome]
     @classmethod
     def __new__(cls, value):
         ...
@@ -1642,6 +1643,16 @@ class TrialResult:
         1 kHz log: the tracker's confidence.
         """
     @property
+    def contact_normal_speed(self) -> float:
+        """
+        The speed at which they approached along the contact normal (m/s, > 0).
+        """
+    @property
+    def contact_speed(self) -> float:
+        """
+        Relative speed of the ball and the touched link's point at first contact (m/s; NaN without).
+        """
+    @property
     def detail(self) -> str:
         """
         Why, for some outcomes (else empty).
@@ -1672,6 +1683,16 @@ class TrialResult:
         Fingers touching the ball when judged.
         """
     @property
+    def first_link(self) -> str:
+        """
+        The hand link the ball touched first ('' without contact).
+        """
+    @property
+    def held_time(self) -> float:
+        """
+        First contact to the ball leaving the hand, or to the judging time (s).
+        """
+    @property
     def lateral_deviation(self) -> float:
         """
         True y where the ball's free flight crosses line 3 (m), extrapolated from line 2.
@@ -1680,6 +1701,11 @@ class TrialResult:
     def outcome(self) -> Outcome:
         """
         An ndacatch.Outcome.
+        """
+    @property
+    def peak_impact_force(self) -> float:
+        """
+        Largest total ball-hand normal force of any tick after first contact (N).
         """
     @property
     def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:

@@ -21,8 +21,8 @@ from ndacatch.catching import load_scenario
 from ndacatch.catching.scenario import scenario_hand, scenario_plan
 from ndacatch.catching.trial import OUTCOMES
 
-DEFAULT_REWARDS = {"caught": 1.0, "bounced_off": -0.5, "dropped": -0.5, "missed": -1.0, "late": -1.0,
-                   "lost_track": -1.0, "out_of_reach": -1.0}
+DEFAULT_REWARDS = {"caught": 1.0, "bounced_off": -0.5, "dropped": -0.5, "slipped": -0.5, "missed": -1.0,
+                   "late": -1.0, "lost_track": -1.0, "out_of_reach": -1.0}
 OBSERVATIONS = ("state", "image")
 
 
