@@ -150,3 +150,31 @@ def test_summary_has_the_achieved_epsilon_of_the_catches():
     assert eps["median"] == pytest.approx(0.2)  # the catch without force closure (0) counts
     assert eps["p5"] == pytest.approx(0.02) and eps["p95"] == pytest.approx(0.38)  # numpy's linear percentiles
     assert "epsilon_achieved" not in campaign.summarize(recs[-1:])
+
+
+def test_summary_has_how_the_ball_met_the_hand_over_every_contact():
+    # Contact figures count for every trial with a contact, caught or not; None (no contact) does not.
+    recs = [{"outcome": o, "contact_speed": v, "peak_impact_force": 10 * v, "held_time": h}
+            for o, v, h in (("caught", 1.0, 0.5), ("bounced_off", 2.0, 0.1), ("slipped", 3.0, 0.3))]
+    recs.append({"outcome": "missed", "contact_speed": None, "peak_impact_force": None, "held_time": None})
+    s = campaign.summarize(recs)
+    assert s["contact_speed"]["median"] == pytest.approx(2.0)
+    assert s["contact_speed"]["p5"] == pytest.approx(1.1) and s["contact_speed"]["p95"] == pytest.approx(2.9)
+    assert s["peak_impact_force"]["median"] == pytest.approx(20.0)
+    assert s["held_time"]["median"] == pytest.approx(0.3)
+    assert s["outcomes"] == {"caught": 1, "bounced_off": 1, "slipped": 1, "missed": 1}
+
+
+def test_a_trial_record_says_how_the_ball_met_the_hand():
+    import ndacatch as nc
+    from ndacatch.catching.scenario import scenario_hand
+    from ndacatch.catching.summary import trial_summary
+
+    sc = nc.load_scenario().with_mode("predictive")
+    r = nc.run_trial(sc, 1, log=False)  # the README's throw: caught
+    d = trial_summary(r, sc)
+    assert d["outcome"] == "caught"
+    assert d["first_link"] == r.first_link and d["first_link"] in scenario_hand(sc).link_names
+    assert d["contact_speed"] == pytest.approx(r.contact_speed) and 0.2 < d["contact_speed"] < 6.0
+    assert d["peak_impact_force"] > 0
+    assert d["held_time"] == pytest.approx(sc.control["hold_time"])  # caught: held to the judging time
