@@ -331,6 +331,16 @@ def _sim_markdown(s: dict) -> list[str]:
     return lines
 
 
+KEEP_MARKER = "<!-- sections below are written by hand; bench/run.py keeps them -->"
+
+
+def kept_sections(path: Path) -> str:
+    """The hand-written part of an existing report (from KEEP_MARKER on), to keep on rewriting it."""
+    text = path.read_text() if path.exists() else ""
+    i = text.find(KEEP_MARKER)
+    return "\n" + text[i:] if i >= 0 else ""
+
+
 def main(args) -> int:
     """The entry of `python bench/run.py --suite ...` for figures written to a file or more
     than the grasp suite; argument errors raise ValueError."""
@@ -342,7 +352,7 @@ def main(args) -> int:
     if args.out:
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(md + "\n")
+        out.write_text(md + "\n" + kept_sections(out))
         out.with_suffix(".json").write_text(json.dumps(r, indent=1) + "\n")
     print(json.dumps(r, indent=2) if args.json else md)
     if args.out:

@@ -112,8 +112,9 @@ void init_trial(py::module_& m) {
         d["render"] = r.times.render;
         d["track"] = r.times.track;
         d["control"] = r.times.control;
+        d["phase"] = r.times.phase;
         return d;
-      }, "Per-tick durations (us) of each stage, when run with time_stages=True.");
+      }, "Per-tick durations (us) of each stage, and each tick's phase (as `phase`), when run with time_stages=True.");
 
   // Camera (vision) meets a World's scene (trial) here, so the method is added to the class now.
   py::object camera = m.attr("Camera");

@@ -118,6 +118,8 @@ void read_world(Reader& r, WorldOptions& w) {
   contact.number("fingertip_friction", w.contact.fingertip.friction);
   contact.number("link_restitution", w.contact.link.restitution);
   contact.number("link_friction", w.contact.link.friction);
+  contact.flag("rolling_friction", w.contact.fingertip.rolling_friction);  // one switch for both surfaces
+  w.contact.link.rolling_friction = w.contact.fingertip.rolling_friction;
   contact.finish();
 
   Reader air = r.sub("air");

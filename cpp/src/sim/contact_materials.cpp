@@ -31,6 +31,7 @@ bool pair_material(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, 
     cp.m_combinedFriction = m->friction;
     cp.m_contactERP = kHandContactErp;
     cp.m_contactPointFlags |= BT_CONTACT_FLAG_HAS_CONTACT_ERP;
+    if (!m->rolling_friction) cp.m_combinedRollingFriction = cp.m_combinedSpinningFriction = 0;  // no rows
   }
   return true;
 }

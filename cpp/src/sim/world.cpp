@@ -400,6 +400,9 @@ void World::build_hand() {
   bt_->world->addMultiBody(&mb);
 }
 
+// The broadphase group of the hand's colliders (beyond Bullet's predefined ones).
+constexpr int kHandGroup = 64;
+
 // Colliders: a compound of the link's primitives, placed relative to its COM.
 void World::build_colliders() {
   btMultiBody& mb = *bt_->hand;
@@ -416,8 +419,12 @@ void World::build_colliders() {
     col->setFriction(options_.ball.friction);  // enters Bullet's rolling-friction product with the ball's
     col->setUserIndex(l);
     use_contact_material(*col, is_fingertip(hand_, l) ? &options_.contact.fingertip : &options_.contact.link);
-    bt_->world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
-                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    // The hand's links in a group of their own that collides only with the
+    // ball: self-collision is off, so a hand-hand pair could only reach the
+    // narrowphase to be rejected there (78 pairs a step), and the static
+    // backdrop is out of the hand's reach.
+    bt_->world->addCollisionObject(col.get(), kHandGroup,
+                                   btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter ^ kHandGroup);
     if (l == 0) mb.setBaseCollider(col.get());
     else mb.getLink(l - 1).m_collider = col.get();
     bt_->colliders.push_back(std::move(col));
@@ -719,6 +726,17 @@ void World::set_hand_state(const Eigen::VectorXd& q) {
   hand_.check_q(q, "q");
   place_joints(*bt_->hand, joint_link_, q);
   reference_.reset(q);
+}
+
+std::vector<std::pair<std::string, std::string>> World::overlapping_pairs() const {
+  const auto name = [&](const btBroadphaseProxy* p) -> std::string {
+    const int id = static_cast<const btCollisionObject*>(p->m_clientObject)->getUserIndex();
+    return id >= 0 ? hand_.links()[id].name : id == -1 ? "ball" : "backdrop";
+  };
+  std::vector<std::pair<std::string, std::string>> out;
+  const btBroadphasePairArray& pairs = bt_->world->getPairCache()->getOverlappingPairArray();
+  for (int i = 0; i < pairs.size(); ++i) out.emplace_back(name(pairs[i].m_pProxy0), name(pairs[i].m_pProxy1));
+  return out;
 }
 
 std::vector<WorldContact> World::contacts() const {

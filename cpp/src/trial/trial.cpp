@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <random>
 
@@ -27,6 +28,15 @@ void timed(bool timing, std::vector<double>& out, F&& f) {
   const auto t0 = Clock::now();
   f();
   if (timing) out.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+}
+
+// Runs f, and adds its duration (us) to `sum` when timing.
+template <class F>
+void timed_add(bool timing, double& sum, F&& f) {
+  if (!timing) return f();
+  const auto t0 = Clock::now();
+  f();
+  sum += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
 // One camera of the trial: its renderer (through the true camera), tracker
@@ -150,6 +160,10 @@ struct TrialState {
   Eigen::VectorXd pose;         // scratch: hand and arm coordinates
   TrueState truth;              // this tick's
   BallObservation obs;          // this tick's
+  Scene scene;                  // what the cameras see this tick
+  Eigen::VectorXd scene_pose;   // the hand's shown pose in `scene`
+  bool scene_moving = false;    // and whether it was moving
+  bool seeing = true;           // the cameras ran this tick
   int dropped_frames = 0;
 };
 
@@ -160,30 +174,87 @@ void step(TrialState& s) {
   s.truth.t = s.world.time();
 }
 
-// The true state, then what the cameras see of it (render, then track).
-void sense(TrialState& s, bool timing, StageTimes& times) {
-  timed(timing, times.render, [&] {
-    World& w = s.world;
-    TrueState& truth = s.truth;
-    truth.ball = w.ball_position();
-    truth.q = w.q();
-    truth.arm_q = w.arm_q();
-    s.pose << truth.q, w.hand().arm_q();  // the model's arm_q: the simulated one, within the limits
-    const Eigen::VectorXd& shown = s.pose_cache.update(s.pose);
-    if (s.n_arm > 0) s.shown_hand.set_arm_q(shown.tail(s.n_arm));
-    const Scene scene = make_scene(s.shown_hand, shown.head(truth.q.size()), truth.ball, w.ball_velocity(), s.wo, {},
-                                   s.occluders, s.pose_cache.moving());
-    for (Eye& e : s.eyes) e.renderer.render(scene, e.image.data(), e.image.size(), s.render_options);
+// Whether the controller still reads the cameras: after line 2 in paper
+// mode, once the closing starts in the predictive modes and in the hold it
+// never does again (phase_controller.hpp: it keeps its targets and timing).
+bool reads_cameras(const PhaseController& c) {
+  switch (c.phase()) {
+    case Phase::Standby:
+    case Phase::Preshape: return true;
+    case Phase::Catching: return predicts(c.mode()) && std::isnan(c.events().t_close);
+    case Phase::Holding: return false;
+  }
+  return true;
+}
+
+void read_truth(TrialState& s) {
+  World& w = s.world;
+  TrueState& truth = s.truth;
+  truth.ball = w.ball_position();
+  truth.q = w.q();
+  truth.arm_q = w.arm_q();
+}
+
+// This tick's scene as the cameras see it: while the hand shows the pose of
+// the last scene, only the ball moves (make_scene puts it last).
+void update_scene(TrialState& s) {
+  const World& w = s.world;
+  s.pose << s.truth.q, w.hand().arm_q();  // the model's arm_q: the simulated one, within the limits
+  const Eigen::VectorXd& shown = s.pose_cache.update(s.pose);
+  const bool moving = s.pose_cache.moving();
+  if (!s.scene.spheres.empty() && moving == s.scene_moving && shown == s.scene_pose) {
+    Sphere& ball = s.scene.spheres.back();
+    ball.center = s.truth.ball;
+    ball.velocity = w.ball_velocity();
+    return;
+  }
+  if (s.n_arm > 0) s.shown_hand.set_arm_q(shown.tail(s.n_arm));
+  s.scene = make_scene(s.shown_hand, shown.head(s.truth.q.size()), s.truth.ball, w.ball_velocity(), s.wo, {},
+                       s.occluders, moving);
+  s.scene_pose = shown;
+  s.scene_moving = moving;
+}
+
+// The tracker's measurement of an eye's frame, of which only `window` has
+// been rendered (empty: all of it); the rest is rendered, with the same
+// noise, only when the tracker must search the whole frame.
+BallMeasurement track(TrialState& s, Eye& e, const PixelRect& window, bool timing, double& render_us) {
+  const int W = e.camera.width(), H = e.camera.height();
+  if (!window.empty()) {
+    if (auto m = e.tracker.update_window(e.image.data(), W, H)) return *m;
+    timed_add(timing, render_us,
+              [&] { e.renderer.render_whole_again(s.scene, e.image.data(), e.image.size(), s.render_options); });
+  }
+  return e.tracker.update(e.image.data(), W, H);
+}
+
+// The true state, then what the cameras see of it (render, then track). The
+// cameras run only while the controller reads them (TrialOptions); a
+// dropped frame is drawn either way, so the count is the camera's.
+void sense(TrialState& s, const TrialOptions& opt, StageTimes& times) {
+  const bool timing = opt.time_stages;
+  double render_us = 0, track_us = 0;
+  s.seeing = !opt.skip_unread_vision || reads_cameras(s.controller);
+  timed_add(timing, render_us, [&] {
+    read_truth(s);
+    if (s.seeing) update_scene(s);
   });
-  timed(timing, times.track, [&] {
-    const double p_drop = s.sc.perturbations.dropped_frames;
-    for (Eye& e : s.eyes) {
-      const bool dropped = p_drop > 0 && s.U(s.drop_rng) < p_drop;
-      e.m = BallMeasurement{};  // a dropped frame never reaches the tracker
-      if (dropped) ++s.dropped_frames;
-      else e.m = distorted(e, e.tracker.update(e.image.data(), e.camera.width(), e.camera.height()));
-    }
-  });
+  const double p_drop = s.sc.perturbations.dropped_frames;
+  for (Eye& e : s.eyes) {
+    const bool dropped = p_drop > 0 && s.U(s.drop_rng) < p_drop;
+    if (dropped) ++s.dropped_frames;
+    e.m = BallMeasurement{};  // a dropped frame never reaches the tracker
+    if (!s.seeing) continue;
+    const PixelRect window = opt.window_render && !dropped ? e.tracker.window() : PixelRect{};
+    s.render_options.window = window;
+    timed_add(timing, render_us, [&] { e.renderer.render(s.scene, e.image.data(), e.image.size(), s.render_options); });
+    if (dropped) continue;
+    timed_add(timing, track_us, [&] { e.m = distorted(e, track(s, e, window, timing, render_us)); });
+  }
+  if (timing) {
+    times.render.push_back(render_us);
+    times.track.push_back(track_us);
+  }
 }
 
 // The observation the controller gets: the seed's plane estimate, or a
@@ -192,6 +263,7 @@ void estimate(TrialState& s) {
   BallObservation& obs = s.obs;
   obs = BallObservation{};
   obs.t = s.truth.t;
+  if (!s.seeing) return;  // nothing seen, and the controller reads no prediction any more
   const BallMeasurement& m0 = s.eyes[0].m;
   if (!predicts(s.sc.mode)) {
     obs.found = m0.found && m0.world.has_value();  // the seed's estimate on the plane y = 0
@@ -326,11 +398,12 @@ bool Trial::tick() {
   const bool timing = options_.time_stages;
   StageTimes& times = partial_.times;
   timed(timing, times.physics, [&] { step(s); });
-  sense(s, timing, times);
+  sense(s, options_, times);
   timed(timing, times.control, [&] {
     estimate(s);
     act(s);
   });
+  if (timing) times.phase.push_back(static_cast<int>(s.controller.phase()));
   if (options_.log) record(s, tick_, partial_.log);
   decided_ = judge(s);
   ++tick_;

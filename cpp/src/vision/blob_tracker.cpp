@@ -220,18 +220,42 @@ struct BlobTracker::Impl {
     return m;
   }
 
-  // Fast path: threshold + moments in a window around the prediction.
-  BallMeasurement track_window(const Eigen::Vector2d& pred) {
-    BallMeasurement none;
+  Eigen::Vector2d predicted() const { return history >= 2 ? Eigen::Vector2d(2 * last - prev) : last; }
+
+  // The window around a predicted position (empty: no ball expected there).
+  cv::Rect track_rect(const Eigen::Vector2d& pred) const {
     const Expected e = expect(pred, true);
-    if (!e.ok) return none;
+    if (!e.ok) return {};
     const Eigen::Vector2d h = e.image.half_extent() * 1.3 + Eigen::Vector2d::Constant(opt.window_margin);
-    const cv::Rect image_rect(0, 0, gray.cols, gray.rows);
+    const cv::Rect image_rect(0, 0, camera.width(), camera.height());
     const int x0 = static_cast<int>(std::floor(pred.x() - h.x())), y0 = static_cast<int>(std::floor(pred.y() - h.y()));
     const int x1 = static_cast<int>(std::ceil(pred.x() + h.x())), y1 = static_cast<int>(std::ceil(pred.y() + h.y()));
     const cv::Rect win = cv::Rect(x0, y0, x1 - x0, y1 - y0) & image_rect;
-    if (win.width < 3 || win.height < 3) return none;
+    if (win.width < 3 || win.height < 3) return {};
+    return win;
+  }
+
+  // Fast path: threshold + moments in a window around the prediction.
+  BallMeasurement track_window(const Eigen::Vector2d& pred) {
+    const cv::Rect win = track_rect(pred);
+    if (win.empty()) return {};
     return evaluate(window_blob(gray, win, static_cast<int>(std::floor(opt.threshold)), opt.polarity == Polarity::Bright));
+  }
+
+  // The track's state after a frame's measurement.
+  void settle(BallMeasurement& m, bool tracked) {
+    if (m.found) {
+      m.state = tracked ? TrackState::Tracking : TrackState::Acquired;
+      prev = last;
+      last = Eigen::Vector2d(m.blob_u, m.blob_v);
+      history = std::min(history + 1, 2);
+    } else {
+      m.state = TrackState::Lost;
+      m.u = m.v = NAN;
+      m.world.reset();
+      history = 0;
+    }
+    state = m.state;
   }
 
   // The smallest rectangle holding every pixel on the ball's side of the
@@ -377,8 +401,7 @@ BallMeasurement BlobTracker::update(const std::uint8_t* image, int width, int he
   BallMeasurement m;
   bool tracked = false;
   if (s.history > 0) {
-    const Eigen::Vector2d pred = s.history >= 2 ? Eigen::Vector2d(2 * s.last - s.prev) : s.last;
-    m = s.track_window(pred);
+    m = s.track_window(s.predicted());
     tracked = m.found;
   }
   if (!m.found) {
@@ -386,19 +409,31 @@ BallMeasurement BlobTracker::update(const std::uint8_t* image, int width, int he
     // Keep the window's diagnosis (e.g. occluded) when the full search finds nothing better.
     if (a.found || a.area > 0 || m.area == 0) m = a;
   }
-  if (m.found) {
-    m.state = tracked ? TrackState::Tracking : TrackState::Acquired;
-    s.prev = s.last;
-    s.last = Eigen::Vector2d(m.blob_u, m.blob_v);
-    s.history = std::min(s.history + 1, 2);
-  } else {
-    m.state = TrackState::Lost;
-    m.u = m.v = NAN;
-    m.world.reset();
-    s.history = 0;
-  }
-  s.state = m.state;
+  s.settle(m, tracked);
   if (channels == 1) s.gray = cv::Mat();  // drop the header over the caller's pixels
+  return m;
+}
+
+PixelRect BlobTracker::window() const {
+  const Impl& s = *impl_;
+  if (s.history == 0) return {};
+  const cv::Rect r = s.track_rect(s.predicted());
+  return {r.x, r.y, r.x + r.width, r.y + r.height};
+}
+
+std::optional<BallMeasurement> BlobTracker::update_window(const std::uint8_t* image, int width, int height) {
+  Impl& s = *impl_;
+  if (!image) throw std::invalid_argument("image must not be null");
+  if (width != s.camera.width() || height != s.camera.height())
+    throw std::invalid_argument("image is " + std::to_string(width) + " x " + std::to_string(height) +
+                                ", the camera's is " + std::to_string(s.camera.width()) + " x " +
+                                std::to_string(s.camera.height()));
+  if (window().empty()) throw std::invalid_argument("update_window: the tracker has no window (it must search the whole frame)");
+  s.gray = cv::Mat(height, width, CV_8UC1, const_cast<std::uint8_t*>(image));
+  BallMeasurement m = s.track_window(s.predicted());
+  s.gray = cv::Mat();
+  if (!m.found) return std::nullopt;
+  s.settle(m, true);
   return m;
 }
 

@@ -478,13 +478,8 @@ void add_noise_span(const std::uint8_t* src, const std::int8_t* noise, std::uint
   for (; i < n; ++i) dst[i] = add_sat(src[i], noise[i]);
 }
 
-// The noise of one frame of n bytes: the field read from this frame's offset.
-const std::int8_t* frame_noise(std::size_t n, double std_dev, std::mt19937_64& rng) {
+void check_noise_std(double std_dev) {
   if (std_dev > 36) throw std::invalid_argument("noise_std above 36 gray levels is not supported");
-  const std::int8_t* field = scaled_field(std_dev, n);
-  // Frames longer than the field wrap around it; the extension covers that.
-  const std::size_t offset = static_cast<std::size_t>(rng() % kNoiseField);
-  return field + offset;
 }
 
 }  // namespace
@@ -662,31 +657,71 @@ double radical_inverse(int k, int base) {
 void Renderer::render(const Scene& scene, std::uint8_t* out, std::size_t out_size, const RenderOptions& opt) {
   check_options(out_size, image_size(), out, opt);
   validate(scene);
+  // One draw per frame, whatever the window: a frame's noise is the same
+  // whether it is rendered whole or in parts.
+  if (opt.noise_std > 0) {
+    if (opt.noise_model == NoiseModel::FixedField) check_noise_std(opt.noise_std);
+    noise_draw_ = (*opt.rng)();
+  }
+  const Rect whole = full(camera_);
+  draw_frame(scene, out, opt, opt.window.empty() ? whole : intersect(opt.window, whole));
+}
+
+void Renderer::render_whole_again(const Scene& scene, std::uint8_t* out, std::size_t out_size,
+                                  const RenderOptions& opt) {
+  check_options(out_size, image_size(), out, opt);
+  validate(scene);
+  draw_frame(scene, out, opt, full(camera_));
+}
+
+// The noise of the frame's first `bytes` bytes from its draw: the field read
+// from the draw's offset (FixedField) or the independent noise keyed by it
+// (whose first n values do not depend on how many follow).
+const std::int8_t* Renderer::noise_of_frame(const RenderOptions& opt, std::size_t bytes) {
+  if (!(opt.noise_std > 0)) return nullptr;
+  if (opt.noise_model == NoiseModel::Independent) {
+    noise_.resize(image_size());
+    sensor_noise(noise_draw_, opt.noise_std, noise_.data(), bytes);
+    return noise_.data();
+  }
+  // Frames longer than the field wrap around it; the extension covers that.
+  return scaled_field(opt.noise_std, image_size()) + static_cast<std::size_t>(noise_draw_ % kNoiseField);
+}
+
+// The pixels of `clip` of the frame: the static layer, the dynamic
+// primitives over it and the noise.
+void Renderer::draw_frame(const Scene& scene, std::uint8_t* out, const RenderOptions& opt, const Rect& clip) {
   const Layer& layer = static_layer(scene);
+  if (clip.empty()) return;
   const int S = opt.exposure > 0 || opt.pixel_area ? opt.subframes : 1;
+  const int C = camera_.channels(), W = camera_.width();
+  const bool whole = clip.w() == W && clip.h() == camera_.height();
+  const std::size_t n = layer.image.size();
   // Noise is added while copying the static layer and while drawing the
   // dynamic primitives (after the blur's averaging, with blur).
-  const std::int8_t* noise = nullptr;
-  if (opt.noise_std > 0 && opt.noise_model == NoiseModel::Independent) {
-    noise_.resize(out_size);
-    sensor_noise((*opt.rng)(), opt.noise_std, noise_.data(), out_size);
-    noise = noise_.data();
-  } else if (opt.noise_std > 0) {
-    noise = frame_noise(out_size, opt.noise_std, *opt.rng);
-  }
+  const std::int8_t* noise = noise_of_frame(opt, static_cast<std::size_t>(clip.y1) * W * C);
+  const auto with_noise = [&](const std::uint8_t* src) {
+    if (whole) return add_noise_span(src, noise, out, n);
+    for (int j = clip.y0; j < clip.y1; ++j) {
+      const std::size_t o = (static_cast<std::size_t>(j) * W + clip.x0) * C;
+      add_noise_span(src + o, noise + o, out + o, static_cast<std::size_t>(clip.w()) * C);
+    }
+  };
   if (noise && S == 1)
-    add_noise_span(layer.image.data(), noise, out, out_size);
+    with_noise(layer.image.data());
+  else if (whole)
+    std::memcpy(out, layer.image.data(), n);
   else
-    std::memcpy(out, layer.image.data(), layer.image.size());
-  if (opt.ids) std::memcpy(opt.ids, layer.ids.data(), layer.ids.size() * sizeof(std::int32_t));
+    copy_rect(clip, W, C, layer.image.data(), out);
+  if (opt.ids) copy_rect(clip, W, 1, layer.ids.data(), opt.ids);
   if (any_dynamic(scene)) {
     sync_work_depth(layer);
     if (S == 1)
-      draw_dynamic(scene, out, opt.ids, noise);
+      draw_dynamic(scene, out, opt.ids, noise, clip);
     else
-      draw_dynamic_blurred(scene, layer, out, opt);
+      draw_dynamic_blurred(scene, layer, out, opt, clip);
   }
-  if (noise && S > 1) add_noise_span(out, noise, out, out_size);
+  if (noise && S > 1) with_noise(out);
 }
 
 // The static layer of the frame: the active one, the other cached one, the
@@ -715,26 +750,27 @@ const Renderer::Layer& Renderer::static_layer(const Scene& scene) {
   return top_active_ ? top_ : base_;
 }
 
-// The dynamic primitives, sharp, over the static layer already in `out`.
-void Renderer::draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise) {
+// The dynamic primitives, sharp, over the static layer already in `out` (within clip).
+void Renderer::draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise,
+                            const Rect& clip) {
   const int C = camera_.channels();
   const Shade sh{(camera_.world_to_camera().linear() * scene.light_direction).normalized(), scene.ambient, C};
   Target tg{camera_.width(), C, work_depth_.data(), out, ids, noise};
   for (const auto& p : scene.boxes)
     if (p.dynamic) {
-      const Rect r = box_rect(camera_, p);
+      const Rect r = intersect(box_rect(camera_, p), clip);
       work_dirty_.push_back(r);
       draw_box(camera_, p, r, tg, xs_, ys_, sh);
     }
   for (const auto& p : scene.capsules)
     if (p.dynamic) {
-      const Rect r = capsule_rect(camera_, p);
+      const Rect r = intersect(capsule_rect(camera_, p), clip);
       work_dirty_.push_back(r);
       draw_capsule(camera_, p, r, tg, xs_, ys_, sh);
     }
   for (const auto& p : scene.spheres)
     if (p.dynamic) {
-      const Rect r = sphere_rect(camera_, p.center, p.radius);
+      const Rect r = intersect(sphere_rect(camera_, p.center, p.radius), clip);
       work_dirty_.push_back(r);
       draw_sphere(camera_, p.center, p.radius, p.color, p.id, r, tg, xs_, ys_, sh);
     }
@@ -765,10 +801,10 @@ const std::vector<double>& sample_points(const std::vector<double>& centres, dou
 }
 }  // namespace
 
-// Exposure blur and pixel area: S sharp sub-frames over exposure_rect, averaged.
+// Exposure blur and pixel area: S sharp sub-frames over exposure_rect (within clip), averaged.
 void Renderer::draw_dynamic_blurred(const Scene& scene, const Layer& layer, std::uint8_t* out,
-                                    const RenderOptions& opt) {
-  const Rect u = exposure_rect(scene, opt.exposure);
+                                    const RenderOptions& opt, const Rect& clip) {
+  const Rect u = intersect(exposure_rect(scene, opt.exposure), clip);
   if (u.empty()) return;
   const int C = camera_.channels(), W = camera_.width(), S = opt.subframes;
   const Shade sh{(camera_.world_to_camera().linear() * scene.light_direction).normalized(), scene.ambient, C};
@@ -785,13 +821,15 @@ void Renderer::draw_dynamic_blurred(const Scene& scene, const Layer& layer, std:
     const bool area = opt.pixel_area;
     const auto& xs = area ? sample_points(xs_, radical_inverse(s + 1, 2) - 0.5, camera_.fx(), xs_sample_) : xs_;
     const auto& ys = area ? sample_points(ys_, radical_inverse(s + 1, 3) - 0.5, camera_.fy(), ys_sample_) : ys_;
-    for (const auto& p : scene.boxes) if (p.dynamic) draw_box(camera_, p, box_rect(camera_, p), tg, xs, ys, sh);
+    for (const auto& p : scene.boxes)
+      if (p.dynamic) draw_box(camera_, p, intersect(box_rect(camera_, p), u), tg, xs, ys, sh);
     for (const auto& p : scene.capsules)
-      if (p.dynamic) draw_capsule(camera_, p, capsule_rect(camera_, p), tg, xs, ys, sh);
+      if (p.dynamic) draw_capsule(camera_, p, intersect(capsule_rect(camera_, p), u), tg, xs, ys, sh);
     for (const auto& p : scene.spheres)
       if (p.dynamic) {
         const Eigen::Vector3d c = p.center + dt * p.velocity;
-        draw_sphere(camera_, c, p.radius, p.color, p.id, sphere_rect(camera_, c, p.radius), tg, xs, ys, sh);
+        draw_sphere(camera_, c, p.radius, p.color, p.id, intersect(sphere_rect(camera_, c, p.radius), u), tg, xs, ys,
+                    sh);
       }
     for (int j = u.y0; j < u.y1; ++j) {
       const std::uint8_t* o = out + (static_cast<std::size_t>(j) * W + u.x0) * C;

@@ -14,6 +14,11 @@ namespace ndacatch {
 struct ContactMaterial {
   double restitution = 0.0;  // of the normal velocity, in [0, 1]
   double friction = 0.81;    // Coulomb coefficient of the pair
+  // The ball's rolling and spinning friction on this surface (BallParams),
+  // three more solver rows per contact point; false: none (a physics change
+  // that makes a held ball's tick cheaper; docs/benchmarks.md shows what it
+  // changes).
+  bool rolling_friction = true;
 };
 
 // The hand's surfaces: the distal links carrying the fingertip pads, and every

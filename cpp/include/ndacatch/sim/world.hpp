@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ndacatch/sim/actuator.hpp"
@@ -168,6 +169,10 @@ class World {
   void set_arm_state(const Eigen::VectorXd& q_a);    // teleport, at rest
   const JointReference& arm_reference() const { return arm_reference_; }
   std::vector<WorldContact> contacts() const;
+  // The pairs of bodies whose bounding boxes overlap (names as in
+  // WorldContact, the ball "ball"): what Bullet's narrowphase examines next
+  // step. The hand's links pair with the ball only (self-collision is off).
+  std::vector<std::pair<std::string, std::string>> overlapping_pairs() const;
 
   const HandModel& hand() const { return hand_; }
   const WorldOptions& options() const { return options_; }

@@ -35,6 +35,7 @@ struct TrialLog {
 
 struct StageTimes {  // per tick, microseconds
   std::vector<double> physics, render, track, control;
+  std::vector<int> phase;  // per tick: the controller's Phase at its end
 };
 
 struct TrialResult {
@@ -68,6 +69,15 @@ struct TrialResult {
 struct TrialOptions {
   bool log = true;          // keep the 1 kHz logs
   bool time_stages = false;  // measure each stage per tick
+  // Render and track only while the controller reads the cameras: once it
+  // ignores them for good (paper mode after line 2, the predictive modes once
+  // the closing starts, and the hold) the cameras are not simulated, the log's
+  // ball_measured is NaN and its confidence 0. Off: every tick is seen (the
+  // same outcome and events: the controller reads none of it).
+  bool skip_unread_vision = true;
+  // Render only the tracker's window while it tracks, and the whole frame
+  // only when it must search it: the same measurements as whole frames.
+  bool window_render = true;
 };
 
 // The estimator's model of the scenario's world (not a trial's perturbed

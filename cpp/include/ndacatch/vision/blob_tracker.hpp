@@ -94,6 +94,15 @@ class BlobTracker {
   // Throws std::invalid_argument for a null or mismatched image.
   BallMeasurement update(const std::uint8_t* image, int width, int height, int channels = 1, std::size_t stride = 0);
 
+  // The pixels the next update reads first: the window around the predicted
+  // position while it tracks; empty when it will search the whole frame.
+  PixelRect window() const;
+  // update() on a grayscale image of which only window() holds the frame:
+  // the same measurement and state when the ball is found in the window;
+  // otherwise nothing, the state unchanged (then call update() with the
+  // whole frame). Throws as update() does, and for an empty window().
+  std::optional<BallMeasurement> update_window(const std::uint8_t* image, int width, int height);
+
   // Forget the track: the next update searches the whole frame.
   void reset();
 

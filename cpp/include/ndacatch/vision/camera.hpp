@@ -13,6 +13,14 @@
 
 namespace ndacatch {
 
+// A pixel rectangle [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  int w() const { return x1 - x0; }
+  int h() const { return y1 - y0; }
+};
+
 struct Ray {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();     // the camera centre (world)
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // unit length (world)

@@ -96,14 +96,10 @@ struct RenderOptions {
   // pixel (-1: background); with blur, the id at the sub-frame nearest the
   // middle of the exposure.
   std::int32_t* ids = nullptr;
-};
-
-// A pixel rectangle [x0, x1) x [y0, y1).
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  int w() const { return x1 - x0; }
-  int h() const { return y1 - y0; }
+  // Not empty: only these pixels (clipped to the image) are rendered, each
+  // exactly as in the whole frame; the rest of the output (and of ids) is
+  // left as it was. The frame's noise is drawn as for a whole frame.
+  PixelRect window;
 };
 
 // Renders with a cache of the static part. One Renderer per camera and trial
@@ -134,6 +130,11 @@ class Renderer {
   // rng, or bad exposure/subframes.
   void render(const Scene& scene, std::uint8_t* out, std::size_t out_size, const RenderOptions& options = {});
 
+  // The last frame again, whole, with its noise (no new draw from the rng):
+  // for a caller that rendered a window of it and needs the rest after all.
+  // Give the scene and options of that render() (the window is ignored).
+  void render_whole_again(const Scene& scene, std::uint8_t* out, std::size_t out_size, const RenderOptions& options);
+
   // How many times the static layer was rendered over the whole frame (for
   // tests and benchmarks).
   int static_renders() const { return static_renders_; }
@@ -153,9 +154,13 @@ class Renderer {
   void render_top(const Scene& scene);
   void sync_work_depth(const Layer& active);
   const Layer& static_layer(const Scene& scene);
-  void draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise);
+  void draw_frame(const Scene& scene, std::uint8_t* out, const RenderOptions& opt, const Rect& clip);
+  const std::int8_t* noise_of_frame(const RenderOptions& opt, std::size_t bytes);
+  void draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise,
+                    const Rect& clip);
   Rect exposure_rect(const Scene& scene, double exposure) const;
-  void draw_dynamic_blurred(const Scene& scene, const Layer& layer, std::uint8_t* out, const RenderOptions& opt);
+  void draw_dynamic_blurred(const Scene& scene, const Layer& layer, std::uint8_t* out, const RenderOptions& opt,
+                            const Rect& clip);
 
   Camera camera_;
   std::vector<double> xs_, ys_;  // normalised image coordinates of pixel centres
@@ -178,6 +183,7 @@ class Renderer {
   std::vector<double> xs_sample_, ys_sample_;
   // The frame's independent noise (NoiseModel::Independent).
   std::vector<std::int8_t> noise_;
+  std::uint64_t noise_draw_ = 0;  // the last frame's draw: its noise key or field offset
 };
 
 // One-shot rendering without a persistent cache (everything rasterised).
