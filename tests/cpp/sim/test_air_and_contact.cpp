@@ -157,6 +157,28 @@ TEST(ContactMaterials, FingertipsAndLinksHaveTheirOwn) {
   EXPECT_GT(rebound(0.9, 0.0), rebound(0.0, 0.9) + 0.2);
 }
 
+TEST(ContactMaterials, WithoutRollingFrictionTheSpinAboutTheNormalIsKept) {
+  // A ball spinning about the palm's normal (x) thrown onto it: Coulomb
+  // friction at one point has no moment about the normal, so only the
+  // spinning-friction row slows the spin, by at most its combined
+  // coefficient (the ball's times the collider's friction) times the normal
+  // impulse m v, over the inertia.
+  const double w0 = 50.0;
+  auto spin_after = [&](bool rolling) {
+    WorldOptions o = toward_palm(Eigen::Vector3d(-2.0, 0, 0), ContactMaterial{0.0, 0.6, rolling});
+    o.release.spin = Eigen::Vector3d(w0, 0.0, 0.0);
+    World w(nda(), o);
+    w.step(80);
+    return w.ball_spin().x();
+  };
+  const BallParams b;
+  const double most = b.spinning_friction * b.friction * b.mass * 2.0 / (b.inertia_factor * b.mass * b.radius * b.radius);
+  EXPECT_NEAR(spin_after(false), w0, 1e-9);
+  const double slowed = w0 - spin_after(true);
+  EXPECT_GT(slowed, 0.2 * most);
+  EXPECT_LT(slowed, 1.5 * most);
+}
+
 TEST(TableBounce, HollowBallLeavesAtOneOverOnePlusK) {
   // A non-spinning ball sliding onto a grippy table stops slipping: v_t' = v_t / (1 + k).
   for (double k : {0.4, 0.58, 2.0 / 3.0}) {
