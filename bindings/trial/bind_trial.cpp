@@ -151,9 +151,12 @@ void init_trial(py::module_& m) {
         TrialOptions o;
         o.log = log;
         o.time_stages = time_stages;
+        o.skip_unread_vision = !log;  // logs show what the cameras saw on every tick
         return run_trial(s, hand, plan, seed, o);
       },
       py::arg("scenario"), py::arg("hand"), py::arg("plan"), py::arg("seed"), py::arg("log") = true,
       py::arg("time_stages") = false, py::call_guard<py::gil_scoped_release>(),
-      "The C++ trial loop; use ndacatch.run_trial.");
+      "The C++ trial loop; use ndacatch.run_trial. With log=True the cameras run on every tick (the\n"
+      "logs hold every measurement); without logs they stop once the controller reads them no more\n"
+      "(the same outcome).");
 }

@@ -1719,7 +1719,7 @@ class TrialResult:
     @property
     def stage_times_us(self) -> dict:
         """
-        Per-tick durations (us) of each stage, when run with time_stages=True.
+        Per-tick durations (us) of each stage, and each tick's phase (as `phase`), when run with time_stages=True.
         """
     @property
     def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

@@ -20,7 +20,9 @@ def run_trial(scenario=None, seed: int = 0, *, log: bool = True, time_stages: bo
     Returns a TrialResult: outcome (an ndacatch.Outcome: caught, missed, bounced_off, dropped,
     late, lost_track, out_of_reach), t_line1, t_line2, t_contact, z1, z2, candidate, sigma_planned,
     sigma_achieved, catch_point, and 1 kHz logs (t, ball_true, ball_measured, q, q_target,
-    phase). The same scenario and seed give the same result.
+    phase). The same scenario and seed give the same result. Without logs (log=False, what
+    campaigns run) the cameras stop once the controller reads them no more: the same result,
+    faster.
     """
     if scenario is None:
         scenario = load_scenario()
