@@ -86,8 +86,9 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
         if bar is None and progress and why is None:
             bar = _bar(trials * n, "pybullet ticks", "tick")
         timed = catching.run_trial(scenario, seed + i, log=False, time_stages=True)
-        for k, v in timed.stage_times_us.items():
-            nd[k].extend(v[:n])
+        times = timed.stage_times_us  # the stages, and each tick's phase
+        for k in nd:
+            nd[k].extend(times[k][:n])
         t0 = time.perf_counter()
         bare = catching.run_trial(scenario, seed + i, log=False)
         nd_wall += time.perf_counter() - t0

@@ -1775,7 +1775,9 @@ def _plan_catch_grasps(hand: Hand, options: PlannerOptions) -> _CatchPlan:
     """
 def _run_trial(scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False) -> TrialResult:
     """
-    The C++ trial loop; use ndacatch.run_trial.
+    The C++ trial loop; use ndacatch.run_trial. With log=True the cameras run on every tick (the
+    logs hold every measurement); without logs they stop once the controller reads them no more
+    (the same outcome).
     """
 def analyze_arm_hand(G: typing.Any, J_hand: typing.Any, J_arm: typing.Any, rtol: typing.Any = 1e-09) -> ArmHandAnalysis:
     """
