@@ -249,7 +249,9 @@ void sense(TrialState& s, const TrialOptions& opt, StageTimes& times) {
     s.render_options.window = window;
     timed_add(timing, render_us, [&] { e.renderer.render(s.scene, e.image.data(), e.image.size(), s.render_options); });
     if (dropped) continue;
+    const double rendered = render_us;
     timed_add(timing, track_us, [&] { e.m = distorted(e, track(s, e, window, timing, render_us)); });
+    track_us -= render_us - rendered;  // a whole frame rendered after a failed window counts as render
   }
   if (timing) {
     times.render.push_back(render_us);
