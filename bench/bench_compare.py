@@ -86,8 +86,9 @@ def sim_compare(trials: int = 3, ticks: int | None = None, seed: int = 0, progre
         if bar is None and progress and why is None:
             bar = _bar(trials * n, "pybullet ticks", "tick")
         timed = catching.run_trial(scenario, seed + i, log=False, time_stages=True)
-        for k, v in timed.stage_times_us.items():
-            nd[k].extend(v[:n])
+        times = timed.stage_times_us  # the stages, and each tick's phase
+        for k in nd:
+            nd[k].extend(times[k][:n])
         t0 = time.perf_counter()
         bare = catching.run_trial(scenario, seed + i, log=False)
         nd_wall += time.perf_counter() - t0
@@ -335,6 +336,16 @@ def _sim_markdown(s: dict) -> list[str]:
     return lines
 
 
+KEEP_MARKER = "<!-- sections below are written by hand; bench/run.py keeps them -->"
+
+
+def kept_sections(path: Path) -> str:
+    """The hand-written part of an existing report (from KEEP_MARKER on), to keep on rewriting it."""
+    text = path.read_text() if path.exists() else ""
+    i = text.find(KEEP_MARKER)
+    return "\n" + text[i:] if i >= 0 else ""
+
+
 def main(args) -> int:
     """The entry of `python bench/run.py --suite ...` for figures written to a file or more
     than the grasp suite; argument errors raise ValueError."""
@@ -346,7 +357,7 @@ def main(args) -> int:
     if args.out:
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(md + "\n")
+        out.write_text(md + "\n" + kept_sections(out))
         out.with_suffix(".json").write_text(json.dumps(r, indent=1) + "\n")
     print(json.dumps(r, indent=2) if args.json else md)
     if args.out:

@@ -114,6 +114,7 @@ void init_trial_stepping(py::module_& m) {
           TrialOptions o;
           o.log = log;
           o.time_stages = time_stages;
+          o.skip_unread_vision = false;  // a policy sees the ball on every tick
           return std::make_unique<Trial>(sc, hand, plan, seed, o);
         }),
         py::arg("scenario"), py::arg("hand"), py::arg("plan"), py::arg("seed"), py::arg("log") = true,

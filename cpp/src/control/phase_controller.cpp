@@ -113,6 +113,16 @@ std::pair<double, double> PhaseController::finger_impedance() const {
   return {s_.catch_bandwidth_hz, s_.catch_damping_ratio};
 }
 
+bool PhaseController::reads_observations() const {
+  switch (phase_) {
+    case Phase::Standby:
+    case Phase::Preshape: return true;
+    case Phase::Catching: return predictive() && (std::isnan(events_.t_close) || s_.replan_while_closing);
+    case Phase::Holding: return false;
+  }
+  return true;
+}
+
 Eigen::VectorXd PhaseController::opened(const Eigen::VectorXd& q, double rad) const {
   Eigen::VectorXd out = q;
   for (const auto& F : hand_.fingers())

@@ -59,6 +59,7 @@ void TrialBatch::step_one(int i, const Eigen::Ref<const RowMatrixXd>& actions, b
   if (restart) {
     TrialOptions options;
     options.log = false;
+    options.skip_unread_vision = false;  // a policy sees the ball on every tick, whatever the built-in controller reads
     trial = std::make_unique<Trial>(scenario_, hand_, plan_, seed, options);
   } else {
     const int n = hand_.n_joints();

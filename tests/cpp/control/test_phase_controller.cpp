@@ -123,6 +123,7 @@ TEST(PhaseController, ReplanningWhileClosingFollowsTheLatestPrediction) {
     double t = 0.181;
     // Closing starts; then the prediction moves 20 mm up and 2 ms later.
     for (; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0.0, 0.0}));
+    EXPECT_EQ(c.reads_observations(), replan);  // a trial may stop its cameras when it does not
     c.update(predicted(t, 0.5 - 2 * t, 0.217, {0.0, 0.02}));
     if (replan) {
       EXPECT_NE(c.events().candidate, before);

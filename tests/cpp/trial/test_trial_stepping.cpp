@@ -158,7 +158,9 @@ TEST(TrialBatch, StepsAsSingleTrialsDo) {
   EXPECT_EQ(batch.action_size(), nda().n_joints());
   VectorXu64 seeds = (VectorXu64(n) << 5, 6, 7).finished();
   std::vector<std::unique_ptr<Trial>> singles;
-  for (int i = 0; i < n; ++i) singles.push_back(std::make_unique<Trial>(sc, nda(), plan, seeds(i)));
+  TrialOptions seeing;  // as the batch runs them: a policy sees the ball on every tick
+  seeing.skip_unread_vision = false;
+  for (int i = 0; i < n; ++i) singles.push_back(std::make_unique<Trial>(sc, nda(), plan, seeds(i), seeing));
   RowMatrixXd actions = RowMatrixXd::Zero(n, nda().n_joints()), obs(n, d);
   Eigen::VectorXi outcomes(n);
   VectorXb restart = VectorXb::Constant(n, true);

@@ -90,6 +90,11 @@ class PhaseController {
   // From the closing on, with settings.catch_bandwidth_hz > 0: the fingers'
   // servo bandwidth and damping ratio; else (0, 0), the servo's own.
   std::pair<double, double> finger_impedance() const;
+  // Whether update() still reads its observations: not after line 2 in paper
+  // mode, nor once the closing starts in the predictive modes (unless
+  // re-planning while closing), nor in the hold: it keeps its targets and
+  // timing then, so a trial may stop its cameras.
+  bool reads_observations() const;
   // The configuration the hand is meant to have reached before the ball arrives.
   const Eigen::VectorXd& preshape() const { return preshape_; }
 
