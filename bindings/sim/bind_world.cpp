@@ -128,6 +128,7 @@ void init_world(py::module_& m) {
       .def_readonly("point", &WorldContact::point, "Contact point on the ball (world, m).")
       .def_readonly("normal", &WorldContact::normal, "Unit normal from the other body into the ball.")
       .def_readonly("normal_force", &WorldContact::normal_force, "Normal force of the last step (N).")
+      .def_readonly("tangential_force", &WorldContact::tangential_force, "Friction force on the ball of the last step (N, world).")
       .def_readonly("depth", &WorldContact::depth, "Penetration depth (m).")
       .def("__repr__", [](const WorldContact& c) {
         return "WorldContact(" + c.body + ", force=" + std::to_string(c.normal_force) + " N)";

@@ -667,6 +667,15 @@ Eigen::VectorXd World::qd() const { return joint_state(*bt_->hand, joint_link_, 
 
 void World::set_joint_targets(const Eigen::VectorXd& q) { reference_.set_target(q); }
 
+Eigen::VectorXd World::servo_stiffness() const {
+  const auto T = hand_.link_poses(q());
+  const double w = 2.0 * M_PI * options_.servo.bandwidth_hz;
+  Eigen::VectorXd k(hand_.n_joints());
+  for (int j = 0; j < hand_.n_joints(); ++j)
+    k(j) = inertia_beyond(hand_, T, hand_.joints()[j].link, hand_.joints()[j].prismatic) * w * w;
+  return k;
+}
+
 Eigen::VectorXd World::arm_q() const { return joint_state(*bt_->hand, arm_link_, false); }
 Eigen::VectorXd World::arm_qd() const { return joint_state(*bt_->hand, arm_link_, true); }
 
@@ -755,6 +764,10 @@ std::vector<WorldContact> World::contacts() const {
       c.normal = ball_is_a ? nB : Eigen::Vector3d(-nB);
       c.point = eig(ball_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
       c.normal_force = pt.getAppliedImpulse() / options_.dt;
+      // Bullet's friction impulses act on body A along the lateral directions; the ball's share has A's sign.
+      const Eigen::Vector3d lateral = eig(pt.m_lateralFrictionDir1) * pt.m_appliedImpulseLateral1 +
+                                      eig(pt.m_lateralFrictionDir2) * pt.m_appliedImpulseLateral2;
+      c.tangential_force = (ball_is_a ? lateral : Eigen::Vector3d(-lateral)) / options_.dt;
       c.depth = std::max(0.0, -static_cast<double>(pt.getDistance()));
       out.push_back(c);
     }

@@ -135,6 +135,7 @@ struct WorldContact {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   // on the ball's surface (world)
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // into the ball (the inward normal of seed 001)
   double normal_force = 0.0;                          // N, from the last step's impulse
+  Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();  // N, on the ball: the friction impulses / dt
   double depth = 0.0;                                 // penetration (m, >= 0)
 };
 
@@ -161,6 +162,9 @@ class World {
   void set_joint_targets(const Eigen::VectorXd& q);  // followed within the limits
   void set_hand_state(const Eigen::VectorXd& q);     // teleport, at rest
   const JointReference& reference() const { return reference_; }
+  // Per hand joint, the position servo's stiffness at the present pose, I w^2
+  // (N m/rad): the torque a unit steady error asks for, before the drive's limits.
+  Eigen::VectorXd servo_stiffness() const;
   // The arm carrying the hand (none for a hand alone): servoed like the fingers.
   Eigen::VectorXd arm_q() const;
   Eigen::VectorXd arm_qd() const;
