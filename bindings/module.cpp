@@ -24,6 +24,8 @@ void init_blob_tracker(py::module_& m);
 void init_triangulation(py::module_& m);
 void init_scenario(py::module_& m);
 void init_trial(py::module_& m);
+void init_manipulation_controller(py::module_& m);
+void init_manipulation_run(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "ndacatch C++ core: grasp analysis (seed 001), manipulability (seed 000), the hand model and the catching-grasp planner.";
@@ -49,4 +51,6 @@ PYBIND11_MODULE(_core, m) {
   init_triangulation(m);
   init_scenario(m);
   init_trial(m);
+  init_manipulation_controller(m);
+  init_manipulation_run(m);
 }

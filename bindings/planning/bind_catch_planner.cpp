@@ -24,6 +24,8 @@ void init_catch_planner(py::module_& m) {
       .def_readwrite("primary_angles_deg", &PlannerOptions::primary_angles_deg,
                      "Each finger's primary contact angle on the ring, from +y toward +z.")
       .def_readwrite("offset_limit_deg", &PlannerOptions::offset_limit_deg, "Bound on the contact offsets |u|, |v|.")
+      .def_readwrite("poorest", &PlannerOptions::poorest,
+                     "Minimise the objective instead (deliberately poor grasps, for experiments; default False).")
       .def_readwrite("model", &PlannerOptions::model, "The contact model.")
       .def_readwrite("min_clearance", &PlannerOptions::min_clearance,
                      "Required gap between bodies not meant to touch (m).")

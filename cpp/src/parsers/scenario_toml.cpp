@@ -69,6 +69,18 @@ class Reader {
       }
     }
   }
+  void texts(const std::string& key, std::vector<std::string>& out) {
+    if (const toml::node* n = find(key)) {
+      const toml::array* a = n->as_array();
+      if (!a) fail(path(key), "must be an array of strings");
+      out.clear();
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const auto v = (*a)[i].value<std::string>();
+        if (!v) fail(path(key), "must be an array of strings");
+        out.push_back(*v);
+      }
+    }
+  }
   // An array of tables, e.g. [[camera.occluders]].
   std::vector<Reader> tables(const std::string& key) {
     std::vector<Reader> out;
@@ -285,6 +297,29 @@ void read_planner(Reader& r, Scenario& s) {
   if (s.lateral_rows.size() > 50) fail("planner", "more than 50 lateral rows");
 }
 
+void read_manipulation(Reader& r, ManipulationSettings& m) {
+  Reader mp = r.sub("manipulation");
+  mp.texts("tasks", m.tasks);
+  mp.number("translation", m.translation);
+  mp.number("rotation_deg", m.rotation_deg);
+  mp.number("budget", m.budget);
+  mp.number("tolerance", m.tolerance);
+  mp.number("tolerance_deg", m.tolerance_deg);
+  mp.number("speed_fraction", m.speed_fraction);
+  mp.number("feedback_hz", m.feedback_hz);
+  mp.number("squeeze_deg", m.squeeze_deg);
+  mp.number("grip_force", m.grip_force);
+  mp.number("settle", m.settle);
+  mp.texts("grasps", m.grasps);
+  mp.flag("one_task_per_trial", m.one_task_per_trial);
+  mp.finish();
+  try {
+    validate(m);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("scenario: ") + e.what());
+  }
+}
+
 Scenario from_table(const toml::table& root) {
   Scenario s;
   Reader r(&root, "");
@@ -300,6 +335,7 @@ Scenario from_table(const toml::table& root) {
   read_control(r, s);
   read_perturbations(r, s.perturbations);
   read_planner(r, s);
+  read_manipulation(r, s.manipulation);
   s.planner.ball_radius = s.world.ball.radius;
   s.planner.x2 = s.control.x2;
   r.finish();

@@ -100,6 +100,7 @@ class GraspProblem {
       case PlannerObjective::VolumeL1: e.objective = q.volume_l1; break;
       case PlannerObjective::Weighted: e.objective = o_.sigma_weight * e.sigma + o_.epsilon_weight * q.epsilon_l1; break;
     }
+    if (o_.poorest) e.objective = -e.objective;
   }
 
  private:

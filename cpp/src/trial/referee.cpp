@@ -10,8 +10,8 @@
 namespace ndacatch {
 namespace {
 
-// The grasp the hand actually holds: one hard-finger contact per touching
-// finger (the mean of its contact points and of its normals).
+}  // namespace
+
 std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vector<WorldContact>& contacts) {
   std::vector<FingerContact> fc;
   for (int f = 0; f < hand.n_fingers(); ++f) {
@@ -28,6 +28,8 @@ std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vecto
   }
   return fc;
 }
+
+namespace {
 
 // sigma of the held grasp, G about the ball's centre.
 double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,

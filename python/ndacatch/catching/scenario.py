@@ -54,7 +54,7 @@ def _planner_key(scenario) -> tuple:
     o = scenario.planner
     return (_hand_key(scenario), o.ball_radius, o.x_c, o.y_c, tuple(o.z_c), tuple(o.y_extra), tuple(o.primary_angles_deg),
             o.offset_limit_deg, o.model, o.min_clearance, o.standby_open_deg, o.ball_speed_x, o.x2,
-            o.max_evaluations)
+            o.max_evaluations, o.objective, o.poorest)
 
 
 def scenario_plan(scenario):

@@ -42,6 +42,10 @@ struct PlannerOptions {
   double friction = 0.5;           // of the wrench-space objectives (and of the reported epsilon)
   int cone_edges = 8;
   double sigma_weight = 1.0, epsilon_weight = 0.0;  // Weighted only
+  // Deliberately poor grasps, for experiments over a range of sigma (issue 17):
+  // the offsets that minimise the objective within the bounds (the candidates'
+  // `objective` is then its negative).
+  bool poorest = false;
 };
 
 struct CatchCandidate {

@@ -49,6 +49,10 @@ struct TrueState {
   const HandModel* hand = nullptr;     // the world's hand (its arm where the world has it)
 };
 
+// The grasp the hand actually holds: one hard-finger contact per touching
+// finger (the mean of its contact points and of its normals).
+std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vector<WorldContact>& contacts);
+
 // What the referee found, beyond the outcome.
 struct Verdict {
   Outcome outcome = Outcome::Missed;

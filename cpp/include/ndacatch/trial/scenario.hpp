@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ndacatch/control/control_settings.hpp"
+#include "ndacatch/control/manipulation_task.hpp"
 #include "ndacatch/control/mode.hpp"
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/sim/world.hpp"
@@ -77,6 +78,7 @@ struct Scenario {
   std::vector<double> lateral_rows;   // [planner] y rows beyond y_c, used in predictive and arm modes only
   Perturbations perturbations;
   double duration = 1.2;        // s of simulated time per trial
+  ManipulationSettings manipulation;  // [manipulation]: the tasks after a catch (run_manipulation_trial)
 };
 
 // Checks the values of a scenario built in code (the loader calls it too).

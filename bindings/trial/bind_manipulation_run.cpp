@@ -1,0 +1,121 @@
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "convert.hpp"
+#include "ndacatch/trial/manipulation_run.hpp"
+
+namespace py = pybind11;
+using namespace ndacatch;
+
+namespace {
+
+py::dict task_dict(const TaskResult& t) {
+  py::dict d;
+  d["name"] = t.name;
+  d["success"] = t.success;
+  d["held"] = t.held;
+  d["planned_duration"] = t.planned_duration;
+  d["task_time"] = t.task_time;
+  d["tracking_error"] = t.tracking_error;
+  d["tracking_error_deg"] = t.tracking_error_deg;
+  d["final_error"] = t.final_error;
+  d["final_error_deg"] = t.final_error_deg;
+  d["slip"] = t.slip;
+  d["friction_margin"] = t.friction_margin;
+  return d;
+}
+
+py::dict result_dict(const ManipulationResult& r) {
+  py::list tasks;
+  for (const auto& t : r.tasks) tasks.append(task_dict(t));
+  py::dict log;
+  log["t"] = r.log.t;
+  log["commanded"] = r.log.commanded;
+  log["achieved"] = r.log.achieved;
+  log["task"] = r.log.task;
+  py::dict d;
+  d["tasks"] = tasks;
+  d["sigma_start"] = r.sigma_start;
+  d["log"] = log;
+  return d;
+}
+
+// ManipulationSettings from keyword overrides (tasks=[...], budget=0.3, ...).
+ManipulationSettings settings_from(ManipulationSettings s, const py::dict& kw) {
+  for (const auto& [key, value] : kw) {
+    const std::string k = py::str(key);
+    if (k == "tasks") s.tasks = value.cast<std::vector<std::string>>();
+    else if (k == "grasps") s.grasps = value.cast<std::vector<std::string>>();
+    else if (k == "translation") s.translation = py_convert::scalar(value, "translation");
+    else if (k == "rotation_deg") s.rotation_deg = py_convert::scalar(value, "rotation_deg");
+    else if (k == "budget") s.budget = py_convert::scalar(value, "budget");
+    else if (k == "tolerance") s.tolerance = py_convert::scalar(value, "tolerance");
+    else if (k == "tolerance_deg") s.tolerance_deg = py_convert::scalar(value, "tolerance_deg");
+    else if (k == "speed_fraction") s.speed_fraction = py_convert::scalar(value, "speed_fraction");
+    else if (k == "feedback_hz") s.feedback_hz = py_convert::scalar(value, "feedback_hz");
+    else if (k == "squeeze_deg") s.squeeze_deg = py_convert::scalar(value, "squeeze_deg");
+    else if (k == "grip_force") s.grip_force = py_convert::scalar(value, "grip_force");
+    else if (k == "settle") s.settle = py_convert::scalar(value, "settle");
+    else throw py::value_error("manipulation: unknown setting '" + k + "'");
+  }
+  validate(s);
+  return s;
+}
+
+py::dict settings_dict(const ManipulationSettings& s) {
+  py::dict d;
+  d["tasks"] = s.tasks;
+  d["grasps"] = s.grasps;
+  d["translation"] = s.translation;
+  d["rotation_deg"] = s.rotation_deg;
+  d["budget"] = s.budget;
+  d["tolerance"] = s.tolerance;
+  d["tolerance_deg"] = s.tolerance_deg;
+  d["speed_fraction"] = s.speed_fraction;
+  d["feedback_hz"] = s.feedback_hz;
+  d["squeeze_deg"] = s.squeeze_deg;
+  d["grip_force"] = s.grip_force;
+  d["one_task_per_trial"] = s.one_task_per_trial;
+  d["settle"] = s.settle;
+  return d;
+}
+
+}  // namespace
+
+void init_manipulation_run(py::module_& m) {
+  auto scenario = py::reinterpret_borrow<py::class_<Scenario>>(m.attr("Scenario"));
+  scenario.def_property_readonly(
+      "manipulation", [](const Scenario& s) { return settings_dict(s.manipulation); },
+      "The [manipulation] section: tasks, grasps, translation, rotation_deg, budget, tolerances, ...");
+
+  m.def(
+      "_manipulate",
+      [](World& world, const py::dict& settings, bool log) {
+        const ManipulationSettings s = settings_from(ManipulationSettings{}, settings);
+        ManipulationResult r;
+        {
+          py::gil_scoped_release release;
+          r = manipulate(world, s, log);
+        }
+        return result_dict(r);
+      },
+      py::arg("world"), py::arg("settings"), py::arg("log") = true, "The C++ manipulation; use ndacatch.manipulate.");
+  m.def(
+      "_run_manipulation_trial",
+      [](const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed, const py::dict& settings,
+         bool log) {
+        Scenario s = sc;
+        s.manipulation = settings_from(sc.manipulation, settings);
+        TrialOptions o;
+        o.log = log;
+        ManipulationTrial r;
+        {
+          py::gil_scoped_release release;
+          r = run_manipulation_trial(s, hand, plan, seed, o);
+        }
+        return py::make_tuple(r.trial, r.manipulated ? py::object(result_dict(r.manipulation)) : py::object(py::none()));
+      },
+      py::arg("scenario"), py::arg("hand"), py::arg("plan"), py::arg("seed"), py::arg("settings"), py::arg("log") = true,
+      "A catching trial and, if caught, the manipulation on its world: (TrialResult, dict or None).\n"
+      "Use ndacatch.run_trial(..., manipulate=...).");
+}

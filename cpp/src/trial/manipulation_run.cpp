@@ -1,0 +1,246 @@
+#include "ndacatch/trial/manipulation_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "ndacatch/control/manipulation_controller.hpp"
+#include "ndacatch/grasp/grasp_matrix.hpp"
+#include "ndacatch/grasp/manipulability.hpp"
+#include "ndacatch/trial/referee.hpp"
+
+namespace ndacatch {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kReachable = 0.98;  // of a drive's no-load speed: the world's servo asks no more (world.cpp)
+
+// The joints' speed limits as the world's drives have them, and the servo's
+// acceleration limits (joint 1 of each finger, the flexion joints).
+JointRateLimits rate_limits(const World& world) {
+  const HandModel& hand = world.hand();
+  const WorldOptions& o = world.options();
+  JointRateLimits L{hand.velocity_limits(), Eigen::VectorXd(hand.n_joints())};
+  for (const Finger& F : hand.fingers())
+    for (std::size_t k = 0; k < F.joints.size(); ++k) {
+      const int j = F.joints[k];
+      L.acceleration(j) = k == 0 ? o.servo.joint1_acceleration : o.servo.flexion_acceleration;
+      if (o.motor.enabled) {
+        const MotorParams& m = k == 0 ? o.motor.joint1 : k == 1 ? o.motor.joint2 : o.motor.joint3;
+        L.speed(j) = std::min(L.speed(j), kReachable * m.no_load_speed);
+      }
+    }
+  return L;
+}
+
+Eigen::Matrix3d exp_rotation(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  return a < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(a, w / a).toRotationMatrix();
+}
+
+// What one tick of the world shows of the held ball.
+struct Contact {
+  std::vector<FingerContact> fingers;  // one per touching finger (referee's held_contacts)
+  bool held = false;                   // the thumb and another finger, off the table
+  // Per finger: normal force (N), friction force on the ball (N, world), friction coefficient.
+  std::vector<double> fn, mu;
+  std::vector<Eigen::Vector3d> ft;
+  Eigen::VectorXd slip_speed;          // per finger: the largest sliding speed of its contacts (m/s)
+};
+
+Contact look(const World& world, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const HandModel& hand = world.hand();
+  const std::vector<WorldContact> all = world.contacts();
+  Contact c;
+  c.fingers = held_contacts(hand, all);
+  c.slip_speed = Eigen::VectorXd::Zero(hand.n_fingers());
+  const Eigen::Vector3d center = world.ball_position(), v = world.ball_velocity(), w = world.ball_spin();
+  std::vector<double>& fn = c.fn;
+  std::vector<Eigen::Vector3d>& ft = c.ft;
+  fn.assign(hand.n_fingers(), 0.0);
+  ft.assign(hand.n_fingers(), Eigen::Vector3d::Zero());
+  std::vector<bool> on_pad(hand.n_fingers(), false);
+  std::set<int> touching;
+  bool table = false;
+  const auto link_poses = hand.link_poses(q);
+  for (const WorldContact& k : all) {
+    table |= k.body == "table";
+    if (k.finger < 0) continue;
+    touching.insert(k.finger);
+    on_pad[k.finger] = on_pad[k.finger] || k.link == hand.fingers()[k.finger].tip_link;
+    fn[k.finger] += k.normal_force;
+    ft[k.finger] += k.tangential_force;
+    // The ball's surface against the finger's at the contact: the sliding speed in the tangent plane.
+    const Eigen::Vector3d local = link_poses[k.link].inverse() * k.point;
+    const Eigen::Vector3d v_rel = v + w.cross(k.point - center) - hand.point_jacobian(q, k.link, local) * qd;
+    const Eigen::Vector3d v_t = v_rel - v_rel.dot(k.normal) * k.normal;
+    c.slip_speed(k.finger) = std::max(c.slip_speed(k.finger), v_t.norm());
+  }
+  c.held = !table && touching.count(0) > 0 && touching.size() >= 2;
+  const ContactParams& p = world.options().contact;  // the trial's true (drawn) frictions
+  c.mu.assign(hand.n_fingers(), p.link.friction);
+  for (int f = 0; f < hand.n_fingers(); ++f)
+    if (on_pad[f]) c.mu[f] = p.fingertip.friction;
+  return c;
+}
+
+double grasp_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
+                   const std::vector<FingerContact>& fc) {
+  if (fc.empty()) return NAN;
+  Eigen::MatrixXd P(fc.size(), 3), N(fc.size(), 3);
+  for (std::size_t i = 0; i < fc.size(); ++i) {
+    P.row(i) = fc[i].point.transpose();
+    N.row(i) = fc[i].normal.transpose();
+  }
+  try {
+    return manipulability(grasp_matrix(P, N, std::vector<ContactModel>(fc.size(), ContactModel::HardFinger), center),
+                          hand.hand_jacobian(q, fc))
+        .sigma;
+  } catch (const std::invalid_argument&) {
+    return NAN;
+  }
+}
+
+// The running sums of one task's measures.
+struct TaskMeter {
+  TaskResult r;
+  double sq_p = 0, sq_r = 0, t_in = NAN;
+  int ticks = 0;
+  Eigen::VectorXd slip;
+  // Per finger, the contact forces averaged over kForceWindow: Bullet's friction
+  // impulse sits on the cone's edge tick by tick while a contact sticks on average.
+  std::vector<double> fn;
+  std::vector<Eigen::Vector3d> ft;
+};
+
+constexpr double kForceWindow = 0.01;  // s
+
+// The smallest f_n - |f_t| / mu over the fingers that press (averaged forces).
+void meter_friction(TaskMeter& m, const Contact& c, double dt) {
+  const double a = dt / kForceWindow;
+  if (m.fn.empty()) m.fn = c.fn, m.ft = c.ft;
+  for (std::size_t f = 0; f < c.fn.size(); ++f) {
+    m.fn[f] += a * (c.fn[f] - m.fn[f]);
+    m.ft[f] += a * (c.ft[f] - m.ft[f]);
+    if (c.fn[f] <= 0 || m.fn[f] <= 0) continue;  // not pressing now: not part of the grip
+    const double margin = m.fn[f] - m.ft[f].norm() / c.mu[f];
+    m.r.friction_margin = std::isnan(m.r.friction_margin) ? margin : std::min(m.r.friction_margin, margin);
+  }
+}
+
+// Which parts of the pose a task commands: a translation is judged on the
+// position (1 mm), a rotation on the orientation (1 deg), a sequence on what its steps move.
+struct Judged {
+  bool position = false, rotation = false;
+};
+
+Judged judged(const ManipulationTask& task) {
+  Judged j;
+  for (const ObjectMotion& m : task.steps) {
+    j.position |= m.translation.norm() > 0;
+    j.rotation |= m.rotation.norm() > 0;
+  }
+  return j;
+}
+
+void meter(TaskMeter& m, const Judged& judge, const ObjectPose& commanded, const ObjectPose& goal,
+           const ObjectPose& pose, const Contact& c, double t, double dt, const ManipulationSettings& s) {
+  const auto e = pose_error(commanded, pose), g = pose_error(goal, pose);
+  m.sq_p += e.head<3>().squaredNorm();
+  m.sq_r += e.tail<3>().squaredNorm();
+  ++m.ticks;
+  const bool within = (!judge.position || g.head<3>().norm() <= s.tolerance) &&
+                      (!judge.rotation || g.tail<3>().norm() <= s.tolerance_deg * kDeg);
+  if (!within || !c.held) m.t_in = NAN;
+  else if (std::isnan(m.t_in)) m.t_in = t;
+  m.slip += dt * c.slip_speed;
+  meter_friction(m, c, dt);
+  m.r.final_error = g.head<3>().norm();
+  m.r.final_error_deg = g.tail<3>().norm() / kDeg;
+  m.r.held = c.held;
+}
+
+void finish(TaskMeter& m, double t_start) {
+  m.r.tracking_error = std::sqrt(m.sq_p / std::max(1, m.ticks));
+  m.r.tracking_error_deg = std::sqrt(m.sq_r / std::max(1, m.ticks)) / kDeg;
+  m.r.slip = m.slip.size() ? m.slip.maxCoeff() : 0.0;
+  m.r.success = !std::isnan(m.t_in);
+  if (m.r.success) m.r.task_time = m.t_in - t_start;
+}
+
+}  // namespace
+
+ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool log) {
+  const std::vector<ManipulationTask> tasks = parse_tasks(s);
+  const HandModel& hand = world.hand();
+  const double dt = world.options().dt;
+  ManipulationController ctrl(hand, s, rate_limits(world));
+  ObjectPose pose{world.ball_position(), Eigen::Matrix3d::Identity()};  // the ball's turn is integrated from its spin
+  ObjectPose origin = pose;
+  const Eigen::VectorXd catch_targets = world.reference().target();
+  Contact c = look(world, world.q(), world.qd());
+  ManipulationResult out;
+  out.sigma_start = grasp_sigma(hand, world.q(), pose.position, c.fingers);
+  ctrl.hold(world.q(), pose, world.time());
+  const int settle = static_cast<int>(std::lround(s.settle / dt)), per_task = static_cast<int>(std::lround(s.budget / dt));
+  const int n = settle + per_task * static_cast<int>(tasks.size());
+  if (log) out.log = {Eigen::VectorXd(n), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::VectorXi(n)};
+  int task = -1, step = 0, next_step_tick = 0;
+  TaskMeter m;
+  double t_task = 0;
+  for (int k = 0; k < n; ++k) {
+    const int now_task = k < settle ? -1 : (k - settle) / per_task;
+    if (now_task != task) {  // a new task: close the last one, start its first step
+      if (task >= 0) finish(m, t_task), out.tasks.push_back(m.r);
+      if (task < 0) ctrl.rebase(pose), origin = pose;  // the handover is over: the tasks start from here
+      task = now_task, step = 0, t_task = world.time();
+      m = TaskMeter{};
+      m.r.name = tasks[task].name;
+      m.r.planned_duration = 0;
+      m.slip = Eigen::VectorXd::Zero(hand.n_fingers());
+      next_step_tick = k;
+    }
+    if (task >= 0 && k == next_step_tick && step < static_cast<int>(tasks[task].steps.size())) {
+      const double d = ctrl.start(tasks[task].steps[step++], c.fingers, world.q(), world.time());
+      m.r.planned_duration += d;
+      next_step_tick = k + std::max(1, static_cast<int>(std::ceil(d / dt)));
+    }
+    Eigen::VectorXd targets = ctrl.update(world.time(), dt, pose, world.q(), c.fingers, world.servo_stiffness());
+    if (k < settle) {  // the handover: from the catch's squeeze to this one
+      const double a = (k + 1.0) / settle;
+      targets = (1 - a) * catch_targets + a * targets;
+    }
+    world.set_joint_targets(targets);
+    world.step();
+    pose.position = world.ball_position();
+    pose.rotation = exp_rotation(world.ball_spin() * dt) * pose.rotation;
+    c = look(world, world.q(), world.qd());
+    const ObjectPose commanded = ctrl.reference(world.time());
+    if (task >= 0) meter(m, judged(tasks[task]), commanded, ctrl.goal(), pose, c, world.time(), dt, s);
+    if (log) {
+      out.log.t(k) = world.time();
+      out.log.commanded.row(k) << (commanded.position - origin.position).transpose(),
+          rotation_vector(commanded.rotation * origin.rotation.transpose()).transpose();
+      out.log.achieved.row(k) << (pose.position - origin.position).transpose(),
+          rotation_vector(pose.rotation * origin.rotation.transpose()).transpose();
+      out.log.task(k) = task;
+    }
+  }
+  if (task >= 0) finish(m, t_task), out.tasks.push_back(m.r);
+  return out;
+}
+
+ManipulationTrial run_manipulation_trial(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan,
+                                         std::uint64_t seed, const TrialOptions& options) {
+  Trial trial(scenario, hand, plan, seed, options);
+  while (trial.tick()) {
+  }
+  ManipulationTrial out;
+  out.trial = trial.result();
+  if (out.trial.outcome != Outcome::Caught) return out;
+  out.manipulated = true;
+  out.manipulation = manipulate(trial.world(), scenario.manipulation, options.log);
+  return out;
+}
+
+}  // namespace ndacatch
