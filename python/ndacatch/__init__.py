@@ -31,7 +31,10 @@ from ndacatch._core import (
     WorldContact,
     __version__,
     compose_urdf,
+    controllable_internal_force,
+    joint_rates_for_twist,
     line1_position,
+    normal_squeeze,
     render,
     scene_at,
     triangulate,
@@ -70,6 +73,7 @@ from ndacatch.grasp import (
 from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF
 from ndacatch.planning import ArmHandGrasp, Candidate, Plan, arm_planning, plan_arm_hand_grasp, plan_catch_grasps
 from ndacatch.catching import OUTCOMES, load_scenario, run_trial, trial_summary
+from ndacatch.catching.manipulation import manipulate, run_manipulation_trial
 
 
 __all__ = [
@@ -132,4 +136,9 @@ __all__ = [
     "quasistatic_response",
     "robust_grasp_quality",
     "synergy_jacobian",
+    "controllable_internal_force",
+    "joint_rates_for_twist",
+    "manipulate",
+    "normal_squeeze",
+    "run_manipulation_trial",
 ]

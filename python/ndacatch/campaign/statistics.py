@@ -61,6 +61,8 @@ def deviation_table(records: list[dict], step: float = 0.01) -> dict:
 def summarize(records: list[dict]) -> dict:
     """`trials`, `caught`, `success_rate`, `wilson95`, `outcomes`, per mode and overall, and the
     achieved-sigma and achieved-epsilon distributions of the catches."""
+    from ndacatch.campaign.manipulation import manipulation_summary  # noqa: PLC0415 (it imports the runner)
+
     def block(recs):
         """The statistics of one group of records."""
         n = len(recs)
@@ -75,6 +77,9 @@ def summarize(records: list[dict]) -> dict:
         if eps:  # 0 counts: a catch held without force closure
             q = np.percentile(eps, [5, 50, 95])
             out["epsilon_achieved"] = {"median": float(q[1]), "p5": float(q[0]), "p95": float(q[2])}
+        manipulation = manipulation_summary(recs)
+        if manipulation is not None:
+            out["manipulation"] = manipulation  # catches followed by the manipulation tasks
         within = reach95(recs)
         if within is not None:
             out["within_95_m"] = within  # caught >= 95 % of the throws this close to the plane

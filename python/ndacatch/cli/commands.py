@@ -166,6 +166,8 @@ def cmd_catch(args) -> int:
     from ndacatch import catching  # noqa: PLC0415
     from ndacatch.catching import trial_plots  # noqa: PLC0415
 
+    if args.manipulate:
+        return _catch_and_manipulate(args)
     # The built-in default is caught by the best fixed-hand method; a file keeps its own mode.
     mode = args.mode or (DEFAULT_CATCH_MODE if args.scenario is None else None)
     try:
@@ -196,13 +198,39 @@ def cmd_catch(args) -> int:
     return 0
 
 
+def _catch_and_manipulate(args) -> int:
+    """`ndacatch catch --manipulate`: the throw, then the manipulation tasks (default scenario:
+    manipulation.toml)."""
+    from ndacatch import catching  # noqa: PLC0415
+    from ndacatch.cli import manipulate  # noqa: PLC0415
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        scenario = catching.load_scenario(args.scenario or manipulate.MANIPULATION_SCENARIO)
+        if args.mode:
+            scenario = scenario.with_mode(args.mode)
+        written = manipulate.catch_and_manipulate(args, scenario, out)
+    except (ValueError, TypeError) as err:
+        raise CliError(str(err)) from err
+    print(f"wrote {', '.join(str(out / w) for w in written)}")
+    return 0
+
+
 def cmd_campaign(args) -> int:
     """`ndacatch campaign`: run or continue a campaign, then its summary and report."""
     from ndacatch import campaign  # noqa: PLC0415
 
+    from ndacatch.cli.manipulate import has_manipulation_section  # noqa: PLC0415
+
+    # A scenario with a [manipulation] section manipulates every catch (docs/manipulation.md).
+    record = campaign.trial_record
+    if args.manipulate or has_manipulation_section(args.scenario):
+        from ndacatch.campaign.manipulation import manipulation_trial_record as record  # noqa: PLC0415
     try:
         s = campaign.run_campaign(args.scenario, args.trials, args.seed, args.out, mode=args.mode,
-                                  workers=args.workers, scheduler=args.scheduler, progress=not args.quiet)
+                                  workers=args.workers, scheduler=args.scheduler, progress=not args.quiet,
+                                  record=record)
         png = campaign.plot_report(args.out)
     except (ValueError, TypeError) as err:
         raise CliError(str(err)) from err
@@ -265,6 +293,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="override the scenario's mode (default: the file's; the built-in paper.toml: predictive)")
     p.add_argument("--out", default="out/catch", help="output directory (default out/catch)")
     p.add_argument("--no-plots", action="store_true", help="only trial.json")
+    p.add_argument("--manipulate", action="store_true",
+                   help="after the catch, the manipulation tasks on the held ball, and manipulation.png (default "
+                        "scenario: manipulation.toml; docs/manipulation.md)")
+    p.add_argument("--grasp", default="planned", choices=["planned", "primary", "poorest"],
+                   help="--manipulate: the grasp set to catch with (default planned)")
     p.set_defaults(func=cmd_catch)
 
     p = sub.add_parser("campaign", help="many throws of a scenario: records, summary, report")
@@ -276,6 +309,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", help="Dask scheduler address (default: $DASK_SCHEDULER_ADDRESS, else local)")
     p.add_argument("--out", default="out/campaign", help="output directory (default out/campaign)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--manipulate", action="store_true",
+                   help="manipulate every catch (automatic for a scenario with a [manipulation] section)")
     p.set_defaults(func=cmd_campaign)
 
     p = sub.add_parser("report", help="redraw a campaign's summary and report from its records")
