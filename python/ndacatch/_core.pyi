@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'Outcome', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'line1_position', 'manipulability', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
+__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'Outcome', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
 class ContactModel:
     """
     Contact model of one finger contact (seed 001, section 2). The value is the number of rows it contributes in a spatial grasp.
@@ -802,6 +802,14 @@ class PlannerOptions:
     def offset_limit_deg(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def poorest(self) -> bool:
+        """
+        Minimise the objective instead (deliberately poor grasps, for experiments; default False).
+        """
+    @poorest.setter
+    def poorest(self, arg0: bool) -> None:
+        ...
+    @property
     def primary_angles_deg(self) -> list[float]:
         """
         Each finger's primary contact angle on the ring, from +y toward +z.
@@ -1033,6 +1041,11 @@ class WorldContact:
     def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         Contact point on the ball (world, m).
+        """
+    @property
+    def tangential_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Friction force on the ball of the last step (N, world).
         """
 class World:
     """
@@ -1466,6 +1479,11 @@ class Scenario:
         (x1, x2, x3) in m.
         """
     @property
+    def manipulation(self) -> dict:
+        """
+        The [manipulation] section: tasks, grasps, translation, rotation_deg, budget, tolerances, ...
+        """
+    @property
     def mode(self) -> Mode:
         """
         The catching strategy (an ndacatch.Mode).
@@ -1769,9 +1787,18 @@ def _load_scenario_string(text: str, source: str = '<string>') -> Scenario:
     """
     The Scenario of TOML text (`source` names it in error messages).
     """
+def _manipulate(world: World, settings: dict, log: bool = True) -> dict:
+    """
+    The C++ manipulation; use ndacatch.manipulate.
+    """
 def _plan_catch_grasps(hand: Hand, options: PlannerOptions) -> _CatchPlan:
     """
     The C++ planner; use ndacatch.plan_catch_grasps.
+    """
+def _run_manipulation_trial(scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, settings: dict, log: bool = True) -> tuple[TrialResult, typing.Any]:
+    """
+    A catching trial and, if caught, the manipulation on its world: (TrialResult, dict or None).
+    Use ndacatch.run_trial(..., manipulate=...).
     """
 def _run_trial(scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False) -> TrialResult:
     """
@@ -1809,6 +1836,11 @@ def contact_frame(normal: typing.Any) -> typing.Annotated[numpy.typing.NDArray[n
 def contact_rows(model: typing.Any, planar: bool = False) -> int:
     """
     Rows of lambda_i / v_si for a contact model: 1, 3, 4 spatially; 1, 2, 3 in the plane.
+    """
+def controllable_internal_force(G: typing.Any, J: typing.Any, lam: typing.Any, rtol: typing.Any = 1e-09) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    The controllable internal force nearest lam (l,): its projection onto N(G) less its component
+    in N(G) ∩ N(J^T) (seed 001, section 3, point 3). G @ result = 0.
     """
 def draw_perturbations(scenario: Scenario, seed: typing.SupportsInt | typing.SupportsIndex) -> TrialDraw:
     """
@@ -1851,6 +1883,11 @@ def hand_jacobian(finger_jacobians: typing.Any) -> typing.Annotated[numpy.typing
     Hand Jacobian J = diag(J_1, ..., J_m) (seed 001, eq. 2.6): J qdot = v_s, with J_i mapping
     finger i's joint rates to its contact rows (in its contact frame).
     """
+def joint_rates_for_twist(G: typing.Any, J: typing.Any, nu: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    qdot = J^+ G^T nu (seed 001, eqs. 2.2, 2.4, 3.4): the least-squares joint rates that give the
+    contacts the velocities of the object twist nu = [v; w]. G (n_v, l), J (l, n_q), nu (n_v,).
+    """
 def line1_position(v_x: typing.SupportsFloat | typing.SupportsIndex, dt_max: typing.SupportsFloat | typing.SupportsIndex, x_c: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Seed 000 eq. (6): x1 = -v_x * dt_max + x_c.
@@ -1864,6 +1901,10 @@ def manipulability(G: typing.Any, J: typing.Any, rtol: typing.Any = 1e-09) -> Ma
     eigenvalues of Q = P^-T C_V^T C_V P^-1 (C_theta^T C_theta = P^T P), padded with zeros.
     Returns eigenvalues (descending), sigma (the smallest) and axes. Independent of the basis C.
     Raises ValueError when C_theta^T C_theta is singular (not kinematically identical).
+    """
+def normal_squeeze(contacts: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    A unit inward push at each of `contacts` hard-finger contacts (contact-frame x rows = 1).
     """
 def optimal_contact_forces(G: typing.Any, models: typing.Any, wrench: typing.Any, *, friction: typing.Any = 0.5, cone_edges: typing.Any = 8, torsional_friction: typing.Any = None, J: typing.Any = None) -> ContactForces:
     """

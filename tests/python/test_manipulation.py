@@ -145,3 +145,35 @@ def test_poorer_grasp_sets_have_lower_sigma():
     assert np.all(sig["primary"][ok] <= sig["planned"][ok] * (1 + 1e-9))
     assert np.all(sig["poorest"][ok] <= sig["primary"][ok] * (1 + 1e-9))
     assert np.median(sig["poorest"][ok]) < 0.8 * np.median(sig["planned"][ok])
+
+
+def test_catch_manipulate_writes_the_pose_picture(tmp_path, capsys):
+    """`ndacatch catch --manipulate` prints the tasks and writes trial.json and manipulation.png."""
+    from ndacatch.cli.commands import main  # noqa: PLC0415
+
+    out = tmp_path / "catch"
+    assert main(["catch", "--manipulate", "--scenario", str(SCENARIO_DIR / "ideal.toml"), "--seed", "0",
+                 "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "tasks done:" in printed and "+x" in printed
+    d = json.loads((out / "trial.json").read_text())
+    assert d["manipulation"]["grasp"] == "planned" and len(d["manipulation"]["tasks"]) == 13
+    assert (out / "manipulation.png").stat().st_size > 10_000
+
+
+def test_manipulation_campaign_records_and_summary(tmp_path):
+    """A campaign with --manipulate: each caught record has the manipulation dict, the grasp sets
+    rotate, and the summary has the manipulation section."""
+    from ndacatch.cli.commands import main  # noqa: PLC0415
+
+    out = tmp_path / "camp"
+    assert main(["campaign", "--scenario", str(SCENARIO_DIR / "ideal.toml"), "--trials", "3", "--out", str(out),
+                 "--manipulate", "--quiet"]) == 0
+    recs = [json.loads(line) for line in (out / "trials.jsonl").read_text().splitlines()]
+    assert [r["grasp"] for r in sorted(recs, key=lambda r: r["trial"])] == ["planned"] * 3  # ideal.toml: one set
+    for r in recs:
+        assert r["outcome"] == "caught"
+        assert {"success", "task_time", "sigma_achieved"} <= set(r["manipulation"])
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["manipulation"]["trials"] == 3
+    assert len(summary["manipulation"]["by_sigma_quartile"]) == 4

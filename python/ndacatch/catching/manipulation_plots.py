@@ -24,6 +24,8 @@ def plot_pose(manipulation: dict, path, title: str = "") -> None:
             ax[row].plot(t, scale * cmd[:, 3 * row + a], "--", color=c, lw=1.0, label=f"{'xyz'[a]} commanded")
             ax[row].plot(t, scale * ach[:, 3 * row + a], "-", color=c, lw=1.3, label=f"{'xyz'[a]} achieved")
         ax[row].set_ylabel(f"object {what} ({unit})")
+        span = max(np.abs(scale * cmd[:, 3 * row:3 * row + 3]).max(), 5.0)  # a dropped ball leaves the picture
+        ax[row].set_ylim(-2.5 * span, 2.5 * span)
         ax[row].grid(alpha=0.3)
         ax[row].legend(fontsize=6, ncol=3, loc="upper left")
     for i, task in enumerate(tasks):

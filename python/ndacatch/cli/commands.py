@@ -298,6 +298,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "scenario: manipulation.toml; docs/manipulation.md)")
     p.add_argument("--grasp", default="planned", choices=["planned", "primary", "poorest"],
                    help="--manipulate: the grasp set to catch with (default planned)")
+    p.add_argument("--tasks", help="--manipulate: comma-separated tasks, e.g. '+x,-rz,+x +rz -z' (default: the "
+                                   "scenario's, one after another)")
     p.set_defaults(func=cmd_catch)
 
     p = sub.add_parser("campaign", help="many throws of a scenario: records, summary, report")

@@ -48,7 +48,8 @@ def catch_and_manipulate(args, scenario, out: Path) -> list[str]:
     from ndacatch.catching import manipulation as mp  # noqa: PLC0415
     from ndacatch.catching.manipulation_plots import plot_pose  # noqa: PLC0415
 
-    result, man = mp.run_manipulation_trial(scenario, args.seed, grasp=args.grasp)
+    tasks = [t.strip() for t in args.tasks.split(",")] if args.tasks else None
+    result, man = mp.run_manipulation_trial(scenario, args.seed, grasp=args.grasp, tasks=tasks)
     summary = catching.trial_summary(result)
     summary["scenario"] = scenario.name
     written = ["trial.json"]
