@@ -248,8 +248,11 @@ def cmd_report(args) -> int:
         raise CliError(f"no trial records in {args.dir}")
     s = campaign.write_summary(args.dir, records)
     png = campaign.plot_report(args.dir)
+    from ndacatch.cli.manipulate import plot_campaign  # noqa: PLC0415
+
+    manipulation_png = plot_campaign(args.dir, records)
     print(campaign.format_summary(s))
-    print(f"wrote {Path(args.dir) / campaign.SUMMARY}, {png}")
+    print(f"wrote {Path(args.dir) / campaign.SUMMARY}, {png}" + (f", {manipulation_png}" if manipulation_png else ""))
     return 0
 
 

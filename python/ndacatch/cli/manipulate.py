@@ -66,3 +66,15 @@ def catch_and_manipulate(args, scenario, out: Path) -> list[str]:
             written.append("manipulation.png")
     (out / "trial.json").write_text(json.dumps(summary, indent=1))
     return written
+
+
+def plot_campaign(out_dir, records) -> Path | None:
+    """manipulation.png (sigma against success and task time) in a campaign directory whose
+    records carry manipulation dicts; None (nothing drawn) otherwise."""
+    from ndacatch.catching.manipulation_plots import plot_sigma_success  # noqa: PLC0415
+
+    if not any(r.get("manipulation") for r in records):
+        return None
+    path = Path(out_dir) / "manipulation.png"
+    plot_sigma_success(records, path)
+    return path
