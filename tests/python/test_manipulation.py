@@ -177,3 +177,13 @@ def test_manipulation_campaign_records_and_summary(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["manipulation"]["trials"] == 3
     assert len(summary["manipulation"]["by_sigma_quartile"]) == 4
+
+
+def test_sigma_figure_is_drawn_from_records(tmp_path):
+    """ndacatch report's manipulation.png: drawn for records with manipulation dicts, else none."""
+    from ndacatch.cli.manipulate import plot_campaign  # noqa: PLC0415
+
+    recs = [_record(s, float(s > 0.5), g) for s, g in zip(np.linspace(0.1, 0.9, 9), ["planned", "primary", "poorest"] * 3)]
+    path = plot_campaign(tmp_path, recs)
+    assert path.stat().st_size > 10_000
+    assert plot_campaign(tmp_path / "none", [{"outcome": "missed"}]) is None

@@ -44,10 +44,26 @@ def plot_pose(manipulation: dict, path, title: str = "") -> None:
     plt.close(fig)
 
 
+def _rate_bars(ax, sigma: np.ndarray, success: np.ndarray) -> None:
+    """The success rate as black bars: per sigma value where sigma takes at most four values (the
+    arm mode's one candidate per grasp set), else per sigma quartile."""
+    levels = np.unique(sigma)
+    if len(levels) <= 4:
+        width = 0.02 * (levels.max() - levels.min() or levels.max())
+        for v in levels:
+            ax.plot([v - width, v + width], [success[sigma == v].mean()] * 2, "k-", lw=3)
+        return
+    edges = np.percentile(sigma, [0, 25, 50, 75, 100])
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        inside = (sigma >= lo) & (sigma <= hi)
+        ax.plot([lo, hi], [success[inside].mean()] * 2, "k-", lw=2.5)
+
+
 def plot_sigma_success(records: list[dict], path) -> None:
     """A campaign's sigma against manipulation success and task time, one point per caught
     trial, coloured by grasp set: the planned sigma (every catch; top) and the achieved one
-    (catches held by all three fingers; bottom). Black bars: the success rate per sigma quartile."""
+    (catches held by all three fingers; bottom). Black bars: the success rate per sigma value or
+    quartile (_rate_bars)."""
     plt = _pyplot()
     recs = [r["manipulation"] for r in records if r.get("manipulation")]
     fig, ax = plt.subplots(2, 2, figsize=(10, 7.5), dpi=110)
@@ -66,12 +82,7 @@ def plot_sigma_success(records: list[dict], path) -> None:
                 x, t = zip(*ok)
                 ax[row, 1].plot(x, 1e3 * np.array(t), ".", color=color, ms=5, alpha=0.7, label=g)
         if sel_all:
-            s = np.array([m[key] for m in sel_all])
-            y = np.array([m["success"] for m in sel_all])
-            edges = np.percentile(s, [0, 25, 50, 75, 100])
-            for lo, hi in zip(edges[:-1], edges[1:]):
-                inside = (s >= lo) & (s <= hi)
-                ax[row, 0].plot([lo, hi], [y[inside].mean()] * 2, "k-", lw=2.5)
+            _rate_bars(ax[row, 0], np.array([m[key] for m in sel_all]), np.array([m["success"] for m in sel_all]))
         name = key.replace("sigma_", "sigma ")
         ax[row, 0].set_xlabel(f"{name} ((m/s)^2 per (rad/s)^2)")
         ax[row, 0].set_ylabel("task succeeded (jittered); bars: rate")
