@@ -14,11 +14,6 @@ Eigen::MatrixXd pinv(const Eigen::Ref<const Eigen::MatrixXd>& A) {
   return A.completeOrthogonalDecomposition().pseudoInverse();
 }
 
-Eigen::Matrix3d exp_rotation(const Eigen::Vector3d& w) {
-  const double a = w.norm();
-  return a < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(a, w / a).toRotationMatrix();
-}
-
 // The grasp matrix and hand Jacobian of the contacts now, G about the object's centre.
 void grasp_now(const HandModel& hand, const Eigen::VectorXd& q, const std::vector<FingerContact>& contacts,
                const Eigen::Vector3d& center, Eigen::MatrixXd& G, Eigen::MatrixXd& J) {
@@ -78,6 +73,11 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
+Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  return a < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(a, w / a).toRotationMatrix();
+}
+
 Eigen::Matrix<double, 6, 1> pose_error(const ObjectPose& target, const ObjectPose& pose) {
   Eigen::Matrix<double, 6, 1> e;
   e << target.position - pose.position, rotation_vector(target.rotation * pose.rotation.transpose());
@@ -116,7 +116,7 @@ double ManipulationController::start(const ObjectMotion& motion, const std::vect
   if (q_ref_.size() == 0) throw std::logic_error("ManipulationController::start before hold");
   start_ = goal_;
   goal_.position = start_.position + motion.translation;
-  goal_.rotation = exp_rotation(motion.rotation) * start_.rotation;
+  goal_.rotation = rotation_from_vector(motion.rotation) * start_.rotation;
   displacement_ << motion.translation, motion.rotation;
   t0_ = t;
   // The joint motion the whole displacement needs; its largest share of each
@@ -168,7 +168,7 @@ ObjectPose ManipulationController::reference(double t) const {
   const double s = path(t, &rate);
   ObjectPose p;
   p.position = start_.position + s * displacement_.head<3>();
-  p.rotation = exp_rotation(s * displacement_.tail<3>()) * start_.rotation;
+  p.rotation = rotation_from_vector(s * displacement_.tail<3>()) * start_.rotation;
   return p;
 }
 

@@ -33,11 +33,6 @@ JointRateLimits rate_limits(const World& world) {
   return L;
 }
 
-Eigen::Matrix3d exp_rotation(const Eigen::Vector3d& w) {
-  const double a = w.norm();
-  return a < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(a, w / a).toRotationMatrix();
-}
-
 // What one tick of the world shows of the held ball.
 struct Contact {
   std::vector<FingerContact> fingers;  // one per touching finger (referee's held_contacts)
@@ -213,7 +208,7 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
     world.set_joint_targets(targets);
     world.step();
     pose.position = world.ball_position();
-    pose.rotation = exp_rotation(world.ball_spin() * dt) * pose.rotation;
+    pose.rotation = rotation_from_vector(world.ball_spin() * dt) * pose.rotation;
     c = look(world, world.q(), world.qd());
     const ObjectPose commanded = ctrl.reference(world.time());
     if (task >= 0) meter(m, judged(tasks[task]), commanded, ctrl.goal(), pose, c, world.time(), dt, s);

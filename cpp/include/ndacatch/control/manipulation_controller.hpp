@@ -41,8 +41,9 @@ struct ObjectPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
-// The rotation vector of R (axis times angle, |angle| <= pi).
+// The rotation vector of R (axis times angle, |angle| <= pi), and its inverse.
 Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R);
+Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& w);
 // [position error; rotation-vector error] of `pose` from `target` (target - pose).
 Eigen::Matrix<double, 6, 1> pose_error(const ObjectPose& target, const ObjectPose& pose);
 
