@@ -26,6 +26,8 @@ void init_scenario(py::module_& m);
 void init_trial(py::module_& m);
 void init_trial_stepping(py::module_& m);
 void init_trial_batch(py::module_& m);
+void init_manipulation_controller(py::module_& m);
+void init_manipulation_run(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "ndacatch C++ core: grasp analysis (seed 001), manipulability (seed 000), the hand model and the catching-grasp planner.";
@@ -53,4 +55,6 @@ PYBIND11_MODULE(_core, m) {
   init_trial(m);
   init_trial_stepping(m);
   init_trial_batch(m);
+  init_manipulation_controller(m);
+  init_manipulation_run(m);
 }

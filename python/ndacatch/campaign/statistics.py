@@ -66,8 +66,11 @@ def spread(values) -> dict:
 
 def summarize(records: list[dict]) -> dict:
     """`trials`, `caught`, `success_rate`, `wilson95`, `outcomes`, per mode and overall; the
-    achieved-sigma and achieved-epsilon distributions of the catches; and over every trial with
-    a contact, how the ball met the hand (contact_speed, peak_impact_force, held_time)."""
+    achieved-sigma and achieved-epsilon distributions of the catches; over every trial with a
+    contact, how the ball met the hand (contact_speed, peak_impact_force, held_time); and for
+    catches followed by manipulation tasks, the `manipulation` section."""
+    from ndacatch.campaign.manipulation import manipulation_summary  # noqa: PLC0415 (it imports the runner)
+
     def block(recs):
         """The statistics of one group of records."""
         n = len(recs)
@@ -84,6 +87,9 @@ def summarize(records: list[dict]) -> dict:
             vals = [r[key] for r in recs if r.get(key) is not None]
             if vals:
                 out[key] = spread(vals)
+        manipulation = manipulation_summary(recs)
+        if manipulation is not None:
+            out["manipulation"] = manipulation  # catches followed by the manipulation tasks
         within = reach95(recs)
         if within is not None:
             out["within_95_m"] = within  # caught >= 95 % of the throws this close to the plane

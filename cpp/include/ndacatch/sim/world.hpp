@@ -141,6 +141,7 @@ struct WorldContact {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   // on the ball's surface (world)
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // into the ball (the inward normal of seed 001)
   double normal_force = 0.0;                          // N, from the last step's impulse
+  Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();  // N, on the ball: the friction impulses / dt
   double depth = 0.0;                                 // penetration (m, >= 0)
 };
 
@@ -172,6 +173,9 @@ class World {
   // Throws for a bandwidth outside (0, max_servo_bandwidth_hz] or a damping ratio <= 0.
   void set_hand_impedance(double bandwidth_hz, double damping_ratio);
   ServoGains hand_gains() const;
+  // Per hand joint, the position servo's stiffness at the present pose, I w^2
+  // (N m/rad): the torque a unit steady error asks for, before the drive's limits.
+  Eigen::VectorXd servo_stiffness() const;
   // The arm carrying the hand (none for a hand alone): servoed like the fingers.
   Eigen::VectorXd arm_q() const;
   Eigen::VectorXd arm_qd() const;
