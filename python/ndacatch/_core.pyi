@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'Outcome', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
+__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'OBSERVATION_BALL_SIZE', 'Outcome', 'PhaseController', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'Trial', 'TrialBatch', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'observation_size', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
 class ContactModel:
     """
     Contact model of one finger contact (seed 001, section 2). The value is the number of rows it contributes in a spatial grasp.
@@ -1461,7 +1461,7 @@ class Scenario:
     @property
     def control(self) -> dict:
         """
-        The controller's settings.
+        The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, catch_bandwidth_hz and catch_damping_ratio: docs/catching.md).
         """
     @property
     def duration(self) -> float:
@@ -1529,6 +1529,7 @@ class Outcome(enum.Enum):
     lost_track: typing.ClassVar[Outcome]
     missed: typing.ClassVar[Outcome]
     out_of_reach: typing.ClassVar[Outcome]
+    slipped: typing.ClassVar[Outcome]
     @classmethod
     def __new__(cls, value):
         ...
@@ -1660,6 +1661,16 @@ class TrialResult:
         1 kHz log: the tracker's confidence.
         """
     @property
+    def contact_normal_speed(self) -> float:
+        """
+        The speed at which they approached along the contact normal (m/s, > 0).
+        """
+    @property
+    def contact_speed(self) -> float:
+        """
+        Relative speed of the ball and the touched link's point at first contact (m/s; NaN without).
+        """
+    @property
     def detail(self) -> str:
         """
         Why, for some outcomes (else empty).
@@ -1690,6 +1701,16 @@ class TrialResult:
         Fingers touching the ball when judged.
         """
     @property
+    def first_link(self) -> str:
+        """
+        The hand link the ball touched first ('' without contact).
+        """
+    @property
+    def held_time(self) -> float:
+        """
+        First contact to the ball leaving the hand, or to the judging time (s).
+        """
+    @property
     def lateral_deviation(self) -> float:
         """
         True y where the ball's free flight crosses line 3 (m), extrapolated from line 2.
@@ -1698,6 +1719,11 @@ class TrialResult:
     def outcome(self) -> Outcome:
         """
         An ndacatch.Outcome.
+        """
+    @property
+    def peak_impact_force(self) -> float:
+        """
+        Largest total ball-hand normal force of any tick after first contact (N).
         """
     @property
     def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
@@ -1737,7 +1763,7 @@ class TrialResult:
     @property
     def stage_times_us(self) -> dict:
         """
-        Per-tick durations (us) of each stage, when run with time_stages=True.
+        Per-tick durations (us) of each stage, and each tick's phase (as `phase`), when run with time_stages=True.
         """
     @property
     def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1779,6 +1805,134 @@ class TrialResult:
         """
         Measured height at line 2 (m).
         """
+class Trial:
+    """
+    One catching trial stepped a tick at a time (what run_trial runs to the end); the scenario, hand and plan are kept alive by it. See ndacatch.envs for the Gymnasium environment.
+    """
+    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False) -> None:
+        """
+        Trial `seed` of `scenario` with its hand and plan (ndacatch.catching.scenario_hand / scenario_plan), before its first tick.
+        """
+    def begin_tick(self) -> None:
+        """
+        The first half of a tick: physics, cameras, tracker, estimate (the observation is then this tick's).
+        """
+    def camera(self, camera: typing.SupportsInt | typing.SupportsIndex = 0) -> Camera:
+        """
+        A camera's nominal model (the tracker's; the images include the drawn calibration error).
+        """
+    @typing.overload
+    def end_tick(self) -> bool:
+        """
+        The second half with the phase controller's command: record and judge; False once ended.
+        """
+    @typing.overload
+    def end_tick(self, q_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], arm_target: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> bool:
+        """
+        The second half with the caller's joint targets (n_joints rad) and arm targets (n_arm_joints; empty for a hand alone) in place of the controller's, after the same latency; False once ended.
+        """
+    def image(self, camera: typing.SupportsInt | typing.SupportsIndex = 0) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        This tick's image of a camera (height, width) uint8, a copy.
+        """
+    def measurement(self, camera: typing.SupportsInt | typing.SupportsIndex = 0) -> BallMeasurement:
+        """
+        What the tracker measured in this tick's image of a camera (a BallMeasurement).
+        """
+    def observation_vector(self, out: typing.Any = None) -> typing.Any:
+        """
+        This tick's observation vector (see ndacatch/trial/observation_vector.hpp: t, found, ball estimate, prediction_valid, t_cross, y, z, vx at line 3, q, qd, arm_q, arm_qd), written into `out` if given.
+        """
+    def result(self) -> TrialResult:
+        """
+        The TrialResult so far (the outcome as judged now).
+        """
+    def tick(self) -> bool:
+        """
+        One 1 kHz tick with the phase controller's command; False once the trial has ended.
+        """
+    @property
+    def cameras(self) -> int:
+        """
+        1, or 2 for the stereo pair of the predictive modes.
+        """
+    @property
+    def done(self) -> bool:
+        """
+        True once the referee decided or the duration ran out.
+        """
+    @property
+    def phase(self) -> int:
+        """
+        The phase controller's phase: 0 standby, 1 pre-shape, 2 catching, 3 holding.
+        """
+    @property
+    def ticks(self) -> int:
+        """
+        Ticks run so far.
+        """
+    @property
+    def world(self) -> World:
+        """
+        The trial's World (its true state).
+        """
+class PhaseController:
+    """
+    The seed's phase controller (ndacatch/control/phase_controller.hpp) of a scenario, deciding from Trial observation vectors.
+    """
+    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan) -> None:
+        """
+        The controller a Trial of this scenario, hand and plan runs.
+        """
+    def act(self, observation: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        One tick: the observation vector in, the command out (n_joints joint targets, then the arm's).
+        """
+    def reset(self) -> None:
+        """
+        Back to standby, as before a trial.
+        """
+    @property
+    def phase(self) -> int:
+        """
+        0 standby, 1 pre-shape, 2 catching, 3 holding.
+        """
+class TrialBatch:
+    """
+    N trials of one scenario stepped together by a pool of C++ threads (see ndacatch/trial/trial_batch.hpp); the scenario, hand and plan are kept alive by it.
+    """
+    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan, size: typing.SupportsInt | typing.SupportsIndex, threads: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        `size` trials, none started, stepped by `threads` threads in all (the caller's among them).
+        """
+    def result(self, i: typing.SupportsInt | typing.SupportsIndex) -> TrialResult:
+        """
+        The TrialResult of trial i so far (without logs).
+        """
+    def step(self, actions: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], restart: typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"], seeds: typing.Annotated[numpy.typing.NDArray[numpy.uint64], "[m, 1]"], observations: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.writeable", "flags.c_contiguous"], outcomes: typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]", "flags.writeable"]) -> None:
+        """
+        One tick of every trial. actions (size, action_size) float64; restart (size,) bool: start that trial anew on seeds[i] (uint64), its action ignored; writes observations (size, observation_size) float64 C-contiguous and outcomes (size,) int32: -1 running, else the int of its ndacatch.Outcome.
+        """
+    @property
+    def action_size(self) -> int:
+        """
+        n_joints + n_arm_joints.
+        """
+    @property
+    def observation_size(self) -> int:
+        """
+        Length of one observation row.
+        """
+    @property
+    def size(self) -> int:
+        """
+        Trials in the batch.
+        """
+    @property
+    def threads(self) -> int:
+        """
+        Threads stepping them.
+        """
 def _load_scenario_file(path: str) -> Scenario:
     """
     The Scenario of a TOML file.
@@ -1802,7 +1956,9 @@ def _run_manipulation_trial(scenario: Scenario, hand: Hand, plan: _CatchPlan, se
     """
 def _run_trial(scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False) -> TrialResult:
     """
-    The C++ trial loop; use ndacatch.run_trial.
+    The C++ trial loop; use ndacatch.run_trial. With log=True the cameras run on every tick (the
+    logs hold every measurement); without logs they stop once the controller reads them no more
+    (the same outcome).
     """
 def analyze_arm_hand(G: typing.Any, J_hand: typing.Any, J_arm: typing.Any, rtol: typing.Any = 1e-09) -> ArmHandAnalysis:
     """
@@ -1906,6 +2062,10 @@ def normal_squeeze(contacts: typing.SupportsInt | typing.SupportsIndex) -> typin
     """
     A unit inward push at each of `contacts` hard-finger contacts (contact-frame x rows = 1).
     """
+def observation_size(n_joints: typing.SupportsInt | typing.SupportsIndex, n_arm: typing.SupportsInt | typing.SupportsIndex) -> int:
+    """
+    Length of a Trial's observation vector for a hand with n_joints and an arm with n_arm joints.
+    """
 def optimal_contact_forces(G: typing.Any, models: typing.Any, wrench: typing.Any, *, friction: typing.Any = 0.5, cone_edges: typing.Any = 8, torsional_friction: typing.Any = None, J: typing.Any = None) -> ContactForces:
     """
     Contact forces balancing the external wrench psi (6,) on the object (G lambda = -psi) inside the
@@ -1981,4 +2141,5 @@ def world_scene(world: World) -> Scene:
     The render Scene of a World now (ball bright, hand, table and backdrop dark).
     """
 DEFAULT_RTOL: float = 1e-09
+OBSERVATION_BALL_SIZE: int = 10
 __version__: str = '0.1.0'
