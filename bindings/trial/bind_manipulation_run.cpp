@@ -12,6 +12,7 @@ namespace {
 py::dict task_dict(const TaskResult& t) {
   py::dict d;
   d["name"] = t.name;
+  d["attempted"] = t.attempted;
   d["success"] = t.success;
   d["held"] = t.held;
   d["planned_duration"] = t.planned_duration;

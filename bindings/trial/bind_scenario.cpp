@@ -59,9 +59,10 @@ void def_setting_dicts(py::class_<Scenario>& c) {
     d["grasp_margin"] = s.control.grasp_margin;
     d["catch_bandwidth_hz"] = s.control.catch_bandwidth_hz;
     d["catch_damping_ratio"] = s.control.catch_damping_ratio;
+    d["catch_impedance_delay"] = s.control.catch_impedance_delay;
     return d;
   }, "The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, "
-     "catch_bandwidth_hz and catch_damping_ratio: docs/catching.md).");
+     "catch_bandwidth_hz, catch_damping_ratio and catch_impedance_delay: docs/catching.md).");
   c.def_property_readonly("perturbations", [](const Scenario& s) {
     const Perturbations& P = s.perturbations;
     py::dict d;

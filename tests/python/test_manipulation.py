@@ -134,6 +134,22 @@ def test_held_ball_in_the_ideal_world_follows_a_commanded_translation():
     assert man["log"]["achieved"][-1, 2] == pytest.approx(-0.005, abs=1e-3)
 
 
+def test_after_a_lost_ball_the_remaining_tasks_are_not_run():
+    """Seed 1 of manipulation.toml drops the ball during its sequence of 13 tasks: the tasks after
+    the one that lost it are not attempted, their measures undefined, and the log ends there."""
+    scenario = nc.load_scenario(SCENARIO_DIR / "manipulation.toml")
+    result, man = nc.run_manipulation_trial(scenario, 1)
+    assert result.outcome == nc.Outcome.caught
+    tasks = man["tasks"]
+    assert len(tasks) == 13
+    lost = next(i for i, t in enumerate(tasks) if not t["held"])
+    assert all(t["attempted"] for t in tasks[:lost + 1])
+    rest = tasks[lost + 1:]
+    assert rest and not any(t["attempted"] or t["success"] for t in rest)
+    assert all(np.isnan(t["tracking_error"]) and np.isnan(t["final_error"]) for t in rest)
+    assert man["log"]["task"].max() == lost  # no tick of a task not run
+
+
 def test_poorer_grasp_sets_have_lower_sigma():
     """The primary grasps are no better than the planned ones, the poorest no better than those."""
     from ndacatch.catching.manipulation import grasp_plan  # noqa: PLC0415

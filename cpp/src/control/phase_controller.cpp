@@ -54,6 +54,7 @@ void PhaseController::reset() {
   preshape_ = plan_.q_standby;
   arm_targets_ = arm_home_;
   recent_.clear();
+  t_ = NAN;
 }
 
 Eigen::Vector2d PhaseController::place_arm(const Eigen::Vector2d& yz) {
@@ -109,7 +110,9 @@ int PhaseController::chosen_candidate(const Eigen::Vector2d& yz, const Eigen::Ve
 }
 
 std::pair<double, double> PhaseController::finger_impedance() const {
-  if (!(s_.catch_bandwidth_hz > 0) || std::isnan(events_.t_close)) return {0.0, 0.0};
+  // Paper mode stays the seed's strategy: the levers are the predictive modes'.
+  if (!predictive() || !(s_.catch_bandwidth_hz > 0) || !(t_ >= events_.t_close + s_.catch_impedance_delay))
+    return {0.0, 0.0};
   return {s_.catch_bandwidth_hz, s_.catch_damping_ratio};
 }
 
@@ -184,6 +187,7 @@ void PhaseController::aim(const BallObservation& m) {
 }
 
 const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
+  t_ = m.t;
   if (m.found) {
     if (!m.position.allFinite()) throw std::invalid_argument("measurement position is not finite");
     recent_.push_back(m);

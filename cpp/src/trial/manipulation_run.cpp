@@ -183,10 +183,16 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
   int task = -1, step = 0, next_step_tick = 0;
   TaskMeter m;
   double t_task = 0;
-  for (int k = 0; k < n; ++k) {
+  int k = 0;
+  bool lost = false;
+  for (; k < n; ++k) {
     const int now_task = k < settle ? -1 : (k - settle) / per_task;
     if (now_task != task) {  // a new task: close the last one, start its first step
       if (task >= 0) finish(m, t_task), out.tasks.push_back(m.r);
+      if (task >= 0 && !m.r.held) {
+        lost = true;
+        break;
+      }
       if (task < 0) ctrl.rebase(pose), origin = pose;  // the handover is over: the tasks start from here
       task = now_task, step = 0, t_task = world.time();
       m = TaskMeter{};
@@ -221,7 +227,19 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
       out.log.task(k) = task;
     }
   }
-  if (task >= 0) finish(m, t_task), out.tasks.push_back(m.r);
+  if (task >= 0 && !lost) finish(m, t_task), out.tasks.push_back(m.r);
+  for (std::size_t i = out.tasks.size(); i < tasks.size(); ++i) {
+    TaskResult skipped;
+    skipped.name = tasks[i].name;
+    skipped.attempted = false;
+    out.tasks.push_back(skipped);
+  }
+  if (log) {  // the ticks run
+    out.log.t.conservativeResize(k);
+    out.log.commanded.conservativeResize(k, 6);
+    out.log.achieved.conservativeResize(k, 6);
+    out.log.task.conservativeResize(k);
+  }
   return out;
 }
 

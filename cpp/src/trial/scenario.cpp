@@ -59,6 +59,8 @@ void validate(const Scenario& s) {
                                            std::to_string(max_servo_bandwidth_hz(s.world.dt)) + "] Hz");
   if (!(c.catch_damping_ratio > 0 && c.catch_damping_ratio <= 20))
     fail("control.catch_damping_ratio", "must be in (0, 20]");
+  if (!(c.catch_impedance_delay >= 0 && c.catch_impedance_delay <= 1))
+    fail("control.catch_impedance_delay", "must be in [0, 1] s");
   // The TOML key of the servo bandwidth is the controller's; its limit is the world's.
   const double bandwidth = s.world.servo.bandwidth_hz, max_bandwidth = max_servo_bandwidth_hz(s.world.dt);
   if (!(bandwidth > 0 && bandwidth <= max_bandwidth))

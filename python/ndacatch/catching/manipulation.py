@@ -100,7 +100,8 @@ def manipulation_record(result, manipulation: dict, grasp: str) -> dict:
     `tracking_error` (mm, mean RMS), `tracking_error_deg`, `slip` (mm, the largest),
     `friction_margin` (N, the smallest), the grasp set, sigma planned, achieved (at the catch)
     and at the start of the manipulation, and the per-task measures."""
-    tasks = manipulation["tasks"]
+    every = manipulation["tasks"]
+    tasks = [t for t in every if t["attempted"]]  # after a lost ball the rest are not run
     ok = [t for t in tasks if t["success"]]
     margins = [t["friction_margin"] for t in tasks if not math.isnan(t["friction_margin"])]
     return {
@@ -108,13 +109,13 @@ def manipulation_record(result, manipulation: dict, grasp: str) -> dict:
         "sigma_planned": _num(result.sigma_planned),
         "sigma_achieved": _num(result.sigma_achieved),
         "sigma_start": _num(manipulation["sigma_start"]),
-        "success": len(ok) / len(tasks),
-        "all_success": len(ok) == len(tasks),
+        "success": len(ok) / len(every),
+        "all_success": len(ok) == len(every),
         "held_at_end": bool(tasks[-1]["held"]),
         "task_time": _num(np.mean([t["task_time"] for t in ok])) if ok else None,
         "tracking_error": float(np.mean([t["tracking_error"] for t in tasks]) * 1e3),
         "tracking_error_deg": float(np.mean([t["tracking_error_deg"] for t in tasks])),
         "slip": float(max(t["slip"] for t in tasks) * 1e3),
         "friction_margin": _num(min(margins)) if margins else None,
-        "tasks": [{k: (_num(v) if isinstance(v, float) else v) for k, v in t.items()} for t in tasks],
+        "tasks": [{k: (_num(v) if isinstance(v, float) else v) for k, v in t.items()} for t in every],
     }

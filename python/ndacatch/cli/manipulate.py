@@ -31,6 +31,9 @@ def format_manipulation(m: dict) -> str:
     lines = [f"manipulation with the {m['grasp']} grasp: sigma planned {g(m['sigma_planned'])}, "
              f"achieved {g(m['sigma_achieved'])}, at the start {g(m['sigma_start'])}"]
     for t in m["tasks"]:
+        if not t.get("attempted", True):
+            lines.append(f"  {t['name']:<10} not run: the ball was lost in an earlier task")
+            continue
         time = "-" if t["task_time"] is None else f"{t['task_time'] * 1e3:.0f} ms"
         margin = "-" if t["friction_margin"] is None else f"{t['friction_margin']:.2f} N"
         lines.append(f"  {t['name']:<10} {'ok' if t['success'] else 'FAIL':<4} time {time:>7}, "

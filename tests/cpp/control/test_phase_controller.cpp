@@ -146,3 +146,19 @@ TEST(PhaseController, FingerImpedanceStartsWithTheClosing) {
   for (double t = 0.181; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
   EXPECT_EQ(c.finger_impedance(), std::make_pair(15.0, 2.0));
 }
+
+TEST(PhaseController, FingerImpedanceCanWaitAfterTheClosing) {
+  ControlSettings s = paper().control;
+  s.catch_bandwidth_hz = 15.0;
+  s.catch_impedance_delay = 0.010;
+  PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
+  double t = 0.181;
+  for (; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
+  const double t_close = c.events().t_close;
+  for (; t < t_close + 0.0095; t += 1e-3) {
+    c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
+    EXPECT_EQ(c.finger_impedance().first, 0.0) << t - t_close;
+  }
+  c.update(predicted(t_close + 0.0105, 0.1, 0.215, {0, 0}));
+  EXPECT_EQ(c.finger_impedance().first, 15.0);
+}

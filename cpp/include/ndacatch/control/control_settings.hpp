@@ -19,8 +19,8 @@ struct ControlSettings {
   // limits is out of reach (the hand does not try).
   double reach_tolerance = 0.006;  // m
 
-  // Catching levers beyond the seed (predictive and arm modes; docs/catching.md).
-  // All off by default. Closing starts close_sigma standard deviations of the
+  // Catching levers beyond the seed (predictive and arm modes only: paper
+  // mode stays the seed's strategy; docs/catching.md). All off by default. Closing starts close_sigma standard deviations of the
   // predicted arrival time earlier than close_lead alone says.
   double close_sigma = 0.0;
   // Keep re-aiming (candidate and arrival time) from the latest prediction
@@ -30,11 +30,12 @@ struct ControlSettings {
   // standard deviations of the predicted crossing (and never nearer than the
   // nearest candidate), the one with the highest sigma. 0: the nearest.
   double grasp_margin = 0.0;
-  // Finger impedance from the closing on: the fingers' servo bandwidth (Hz)
-  // and damping ratio, so the ball's impact is taken by a softer, more damped
-  // finger. 0: the servo's own.
+  // Finger impedance from catch_impedance_delay after the closing starts on:
+  // the fingers' servo bandwidth (Hz) and damping ratio, a softer, more damped
+  // finger for the impact and the hold. 0: the servo's own.
   double catch_bandwidth_hz = 0.0;
   double catch_damping_ratio = 1.0;
+  double catch_impedance_delay = 0.0;  // s
 };
 
 }  // namespace ndacatch

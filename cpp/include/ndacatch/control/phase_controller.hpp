@@ -87,8 +87,9 @@ class PhaseController {
   const ControllerEvents& events() const { return events_; }
   const Eigen::VectorXd& targets() const { return targets_; }
   const Eigen::VectorXd& arm_targets() const { return arm_targets_; }  // n_arm_joints (home outside arm mode)
-  // From the closing on, with settings.catch_bandwidth_hz > 0: the fingers'
-  // servo bandwidth and damping ratio; else (0, 0), the servo's own.
+  // From catch_impedance_delay after the closing starts, with
+  // settings.catch_bandwidth_hz > 0: the fingers' servo bandwidth and damping
+  // ratio; else (0, 0), the servo's own.
   std::pair<double, double> finger_impedance() const;
   // Whether update() still reads its observations: not after line 2 in paper
   // mode, nor once the closing starts in the predictive modes (unless
@@ -123,6 +124,7 @@ class PhaseController {
   ControllerEvents events_;
   Eigen::VectorXd targets_, preshape_, arm_home_, arm_targets_;
   std::deque<BallObservation> recent_;  // found measurements, newest last
+  double t_ = NAN;                      // the latest observation's time
 };
 
 }  // namespace ndacatch

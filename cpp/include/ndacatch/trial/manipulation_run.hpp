@@ -17,6 +17,7 @@ namespace ndacatch {
 // The measures of one task.
 struct TaskResult {
   std::string name;
+  bool attempted = true;  // false: the ball was lost in an earlier task (the rest are measures of nothing)
   // Within tolerance of the goal from task_time to the budget's end, and held: a
   // translation judged on the position (tolerance), a rotation on the orientation
   // (tolerance_deg), a sequence on both if it has both.
@@ -48,7 +49,9 @@ struct ManipulationResult {
 };
 
 // Runs the settings' tasks on `world` from now (a caught ball), each from the
-// previous task's goal. The arm, if any, stays at its targets.
+// previous task's goal, until a task ends without the ball held: the tasks
+// after it are not attempted (their measures NaN) and the log ends there.
+// The arm, if any, stays at its targets.
 ManipulationResult manipulate(World& world, const ManipulationSettings& settings, bool log = true);
 
 struct ManipulationTrial {
