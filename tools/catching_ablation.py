@@ -25,22 +25,26 @@ from ndacatch import campaign  # noqa: E402
 from ndacatch.catching.scenario import SCENARIO_DIR  # noqa: E402
 
 # Each lever: the [control] keys that switch it on (ControlSettings, control_settings.hpp).
+NO_LEVER = {"control.catch_bandwidth_hz": 0.0}  # the shipped files switch the arm's impedance on
 LEVERS = {
     "re-planning while closing": {"control.replan_while_closing": True},
     "closing by the arrival's spread (1 sigma)": {"control.close_sigma": 1.0},
     "grasp margin (1 sigma)": {"control.grasp_margin": 1.0},
-    "finger impedance (20 Hz, zeta 2)": {"control.catch_bandwidth_hz": 20.0, "control.catch_damping_ratio": 2.0},
+    "finger impedance (20 Hz, zeta 2)": {"control.catch_bandwidth_hz": 20.0, "control.catch_damping_ratio": 2.0,
+                                         "control.catch_impedance_in_predictive": True},
 }
 ALL = {k: v for keys in LEVERS.values() for k, v in keys.items()}
 
 
 def rows() -> dict[str, tuple[str, dict]]:
-    """The ablation's rows: name -> (base scenario file, keys to set)."""
-    out = {"realistic default (no lever)": ("paper.toml", {})}
-    out.update({f"+ {name}": ("paper.toml", keys) for name, keys in LEVERS.items()})
+    """The ablation's rows: name -> (base scenario file, keys to set; none: the file as shipped)."""
+    out = {"realistic default (no lever)": ("paper.toml", NO_LEVER)}
+    out.update({f"+ {name}": ("paper.toml", {**NO_LEVER, **keys}) for name, keys in LEVERS.items()})
     out["all levers"] = ("paper.toml", ALL)
-    out["fast tier (no lever)"] = ("fast.toml", {})
+    out["realistic default as shipped (arm: impedance 15 Hz, zeta 2)"] = ("paper.toml", {})
+    out["fast tier (no lever)"] = ("fast.toml", NO_LEVER)
     out["fast tier, all levers"] = ("fast.toml", ALL)
+    out["fast tier as shipped"] = ("fast.toml", {})
     return out
 
 

@@ -111,7 +111,8 @@ int PhaseController::chosen_candidate(const Eigen::Vector2d& yz, const Eigen::Ve
 
 std::pair<double, double> PhaseController::finger_impedance() const {
   // Paper mode stays the seed's strategy: the levers are the predictive modes'.
-  if (!predictive() || !(s_.catch_bandwidth_hz > 0) || !(t_ >= events_.t_close + s_.catch_impedance_delay))
+  const bool here = with_arm() || (predictive() && s_.catch_impedance_in_predictive);
+  if (!here || !(s_.catch_bandwidth_hz > 0) || !(t_ >= events_.t_close + s_.catch_impedance_delay))
     return {0.0, 0.0};
   return {s_.catch_bandwidth_hz, s_.catch_damping_ratio};
 }

@@ -141,6 +141,13 @@ TEST(PhaseController, FingerImpedanceStartsWithTheClosing) {
   ControlSettings s = paper().control;
   s.catch_bandwidth_hz = 15.0;
   s.catch_damping_ratio = 2.0;
+  {
+    PhaseController fixed = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));  // the fixed hand: only when asked
+    for (double t = 0.181; std::isnan(fixed.events().t_close); t += 1e-3)
+      fixed.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
+    EXPECT_EQ(fixed.finger_impedance(), std::make_pair(0.0, 0.0));
+  }
+  s.catch_impedance_in_predictive = true;
   PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
   EXPECT_EQ(c.finger_impedance(), std::make_pair(0.0, 0.0));  // not yet closing: the servo's own
   for (double t = 0.181; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
@@ -151,6 +158,7 @@ TEST(PhaseController, FingerImpedanceCanWaitAfterTheClosing) {
   ControlSettings s = paper().control;
   s.catch_bandwidth_hz = 15.0;
   s.catch_impedance_delay = 0.010;
+  s.catch_impedance_in_predictive = true;
   PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
   double t = 0.181;
   for (; std::isnan(c.events().t_close); t += 1e-3) c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));

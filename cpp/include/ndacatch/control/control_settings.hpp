@@ -32,10 +32,13 @@ struct ControlSettings {
   double grasp_margin = 0.0;
   // Finger impedance from catch_impedance_delay after the closing starts on:
   // the fingers' servo bandwidth (Hz) and damping ratio, a softer, more damped
-  // finger for the impact and the hold. 0: the servo's own.
+  // finger for the impact and the hold. 0: the servo's own. Arm mode, and
+  // predictive mode too with catch_impedance_in_predictive (the fixed hand
+  // catches fewer with it: docs/catching.md).
   double catch_bandwidth_hz = 0.0;
   double catch_damping_ratio = 1.0;
   double catch_impedance_delay = 0.0;  // s
+  bool catch_impedance_in_predictive = false;
 };
 
 }  // namespace ndacatch
