@@ -289,8 +289,9 @@ void estimate(TrialState& s) {
 // controller decides either way: the referee reads its plan.
 void act(TrialState& s, const Eigen::VectorXd* q, const Eigen::VectorXd* arm_q) {
   const Eigen::VectorXd& q_cmd = s.controller.update(s.obs);
-  if (q) s.pending.push_back({*q, *arm_q, {0.0, 0.0}});  // a policy's targets, on the servo's own gains
-  else s.pending.push_back({q_cmd, s.controller.arm_targets(), s.controller.finger_impedance()});
+  // A policy's targets run on the fingers' gains the scenario's controller
+  // would choose (its impedance lever, timed by its own closing).
+  s.pending.push_back({q ? *q : q_cmd, q ? *arm_q : s.controller.arm_targets(), s.controller.finger_impedance()});
   s.world.set_joint_targets(s.pending.front().q);
   s.world.set_hand_impedance(s.pending.front().impedance.first, s.pending.front().impedance.second);
   if (s.n_arm > 0) s.world.set_arm_targets(s.pending.front().arm_q);
