@@ -39,9 +39,13 @@ std::vector<FingerContact> contacts_arg(const HandModel& h, const py::handle& fi
   const Eigen::MatrixXd P = py_convert::matrix(points, "points", 2, -1, 3);
   const Eigen::MatrixXd N = py_convert::matrix(normals, "normals", 2, P.rows(), 3);
   const auto mods = py_convert::models(models, P.rows());
-  if (!py::isinstance<py::sequence>(fingers) || py::isinstance<py::str>(fingers) ||
-      py::len(fingers) != static_cast<std::size_t>(P.rows()))
-    throw py::value_error("fingers must list one finger per contact (" + std::to_string(P.rows()) + ")");
+  // Either side may be the wrong one: the message names both.
+  if (!py::isinstance<py::sequence>(fingers) || py::isinstance<py::str>(fingers))
+    throw py::value_error("fingers must be a list of one finger per contact (points has " +
+                          std::to_string(P.rows()) + " rows)");
+  if (py::len(fingers) != static_cast<std::size_t>(P.rows()))
+    throw py::value_error("fingers must list one finger per contact: points and normals have " +
+                          std::to_string(P.rows()) + " rows, fingers has " + std::to_string(py::len(fingers)));
   std::vector<FingerContact> cs;
   for (Eigen::Index i = 0; i < P.rows(); ++i)
     cs.push_back({finger_arg(h, fingers.cast<py::sequence>()[i]), P.row(i).transpose(), N.row(i).transpose(),

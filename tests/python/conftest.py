@@ -5,10 +5,20 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import os
+
 import numpy as np
 import pytest
+from hypothesis import settings
 
 import ndacatch as nc
+
+# CI draws the same hypothesis examples every run (a new draw there would be a flake that blocks a
+# landing); elsewhere each run draws new ones, so local runs keep exploring. Loaded before any test
+# module builds its settings, so they all inherit it.
+settings.register_profile("ci", derandomize=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 BENCH_DIR = Path(__file__).resolve().parents[2] / "bench"  # not installed: imported from the source tree
 sys.path.insert(0, str(BENCH_DIR))
