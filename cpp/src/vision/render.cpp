@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -12,6 +13,9 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
 #endif
 
 namespace ndacatch {
@@ -198,14 +202,15 @@ std::array<float, 3> surface_color(const Eigen::Vector3d& rgb, int channels) {
   return {static_cast<float>(rgb.x()), static_cast<float>(rgb.y()), static_cast<float>(rgb.z())};
 }
 
-// Rounds to the nearest integer, ties to even (what lrint does in the
-// default rounding mode), and clamps to [0, 255], without a libm call:
-// adding 1.5 * 2^23 leaves no fraction bits in a float.
+// Clamps to [0, 255] and rounds to the nearest integer, ties to even (the
+// default rounding mode), in one instruction where SSE has it.
 inline std::uint8_t to_u8(float v) {
   v = std::min(std::max(v, 0.0f), 255.0f);
-  volatile float big = 12582912.0f;  // volatile: keep the two roundings apart under any flags
-  const float r = (v + big) - big;
-  return static_cast<std::uint8_t>(static_cast<int>(r));
+#if defined(__SSE2__)
+  return static_cast<std::uint8_t>(_mm_cvtss_si32(_mm_set_ss(v)));
+#else
+  return static_cast<std::uint8_t>(std::lrint(v));
+#endif
 }
 
 // Narrows [i0, i1) to the pixels whose centres' normalised x can lie in
@@ -231,6 +236,21 @@ inline bool quadratic_interval(double a2, double a1, double a0, double& xl, doub
   return true;
 }
 
+// The shade of a surface whose normal makes n.l = n_dot_l with the light.
+inline float shade(const Shade& sh, double n_dot_l) {
+  return static_cast<float>(sh.ambient + (1.0 - sh.ambient) * std::max(0.0, n_dot_l));
+}
+
+// Pixel k (of C channels) of the target: the surface at depth t with shade s.
+inline void write_pixel(Target& tg, std::size_t k, double t, float s, const std::array<float, 3>& col, int id, int C) {
+  tg.depth[k] = static_cast<float>(t);
+  if (tg.noise)
+    for (int c = 0; c < C; ++c) tg.image[k * C + c] = add_sat(to_u8(col[c] * s), tg.noise[k * C + c]);
+  else
+    for (int c = 0; c < C; ++c) tg.image[k * C + c] = to_u8(col[c] * s);
+  if (tg.ids) tg.ids[k] = id;
+}
+
 // Casts the ray of every pixel of `r` (clipped to the target) through `hit`,
 // which returns whether the ray d = (x, y, 1) (camera frame, unnormalised so
 // that t is the camera z) meets the primitive nearer than tmax, and then sets
@@ -252,13 +272,7 @@ void cast(const Rect& r, Target& tg, const std::vector<double>& xs, const std::v
       double t;
       Eigen::Vector3d n;
       if (!hit(d, static_cast<double>(tg.depth[k]), t, n)) continue;
-      tg.depth[k] = static_cast<float>(t);
-      const float s = static_cast<float>(sh.ambient + (1.0 - sh.ambient) * std::max(0.0, n.dot(sh.light)));
-      if (tg.noise)
-        for (int c = 0; c < C; ++c) tg.image[k * C + c] = add_sat(to_u8(col[c] * s), tg.noise[k * C + c]);
-      else
-        for (int c = 0; c < C; ++c) tg.image[k * C + c] = to_u8(col[c] * s);
-      if (tg.ids) tg.ids[k] = id;
+      write_pixel(tg, k, t, shade(sh, n.dot(sh.light)), col, id, C);
     }
   }
 }
@@ -288,18 +302,103 @@ struct SphereSpan {
   }
 };
 
+// A sphere against the rays d = (x, y, 1) of the camera frame: the nearest
+// root t > 0 of |t d - c|^2 = r^2 below the depth there, and the shade of
+// the normal (t d - c) / r. Written out term by term so that the four-lane
+// path below does each operation in the same order (Eigen's reductions of a
+// 3-vector: (x0 y0 + x1 y1) + x2 y2).
+struct SphereRay {
+  Eigen::Vector3d c;
+  double k, inv_r;
+  bool hit(double x, double y, double tmax, const Shade& sh, double& t, float& s) const {
+    const double a = (x * x + y * y) + 1.0, b = (x * c.x() + y * c.y()) + c.z();
+    const double disc = b * b - a * k;
+    if (disc < 0) return false;
+    t = (b - std::sqrt(disc)) / a;
+    if (!(t > 0 && t < tmax)) return false;
+    const double nx = (t * x - c.x()) * inv_r, ny = (t * y - c.y()) * inv_r, nz = (t - c.z()) * inv_r;
+    s = shade(sh, (nx * sh.light.x() + ny * sh.light.y()) + nz * sh.light.z());
+    return true;
+  }
+};
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define NDACATCH_RENDER_AVX2 1
+// SphereRay::hit for the four pixels at xs[0..3] of row y: the mask of hits,
+// with t and s of each. AVX2 alone, no FMA (the scalar build has none), and
+// correctly rounded sqrt and division: the same bits as the scalar path.
+__attribute__((target("avx2"))) int sphere_quad(const SphereRay& r, const Shade& sh, const double* xs, double y,
+                                                const float* depth, double* t_out, float* s_out) {
+  const __m256d x = _mm256_loadu_pd(xs);
+  const __m256d cx = _mm256_set1_pd(r.c.x()), cy = _mm256_set1_pd(r.c.y()), cz = _mm256_set1_pd(r.c.z());
+  const __m256d a = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_set1_pd(y * y)), _mm256_set1_pd(1.0));
+  const __m256d b = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, cx), _mm256_set1_pd(y * r.c.y())), cz);
+  const __m256d disc = _mm256_sub_pd(_mm256_mul_pd(b, b), _mm256_mul_pd(a, _mm256_set1_pd(r.k)));
+  // disc < 0 gives a NaN t, which fails both comparisons.
+  const __m256d t = _mm256_div_pd(_mm256_sub_pd(b, _mm256_sqrt_pd(disc)), a);
+  const __m256d tmax = _mm256_cvtps_pd(_mm_loadu_ps(depth));
+  const int mask = _mm256_movemask_pd(
+      _mm256_and_pd(_mm256_cmp_pd(t, _mm256_setzero_pd(), _CMP_GT_OQ), _mm256_cmp_pd(t, tmax, _CMP_LT_OQ)));
+  if (mask == 0) return 0;
+  const __m256d inv_r = _mm256_set1_pd(r.inv_r);
+  const __m256d nx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(t, x), cx), inv_r);
+  const __m256d ny = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(t, _mm256_set1_pd(y)), cy), inv_r);
+  const __m256d nz = _mm256_mul_pd(_mm256_sub_pd(t, cz), inv_r);
+  const __m256d ndl = _mm256_add_pd(
+      _mm256_add_pd(_mm256_mul_pd(nx, _mm256_set1_pd(sh.light.x())), _mm256_mul_pd(ny, _mm256_set1_pd(sh.light.y()))),
+      _mm256_mul_pd(nz, _mm256_set1_pd(sh.light.z())));
+  // std::max(0.0, v) is (0 < v ? v : 0), as max_pd(v, 0) (NaN: 0).
+  const __m256d lit = _mm256_max_pd(ndl, _mm256_setzero_pd());
+  const __m256d v = _mm256_add_pd(_mm256_set1_pd(sh.ambient), _mm256_mul_pd(_mm256_set1_pd(1.0 - sh.ambient), lit));
+  _mm256_storeu_pd(t_out, t);
+  _mm_storeu_ps(s_out, _mm256_cvtpd_ps(v));
+  return mask;
+}
+
+bool vector_paths_available() {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 && detail::vector_raycast();
+}
+#else
+bool vector_paths_available() { return false; }
+#endif
+
+// cast() for a sphere, four pixels at a time where the CPU allows.
+void cast_sphere(const Rect& rect, Target& tg, const std::vector<double>& xs, const std::vector<double>& ys,
+                 const std::array<float, 3>& col, int id, const Shade& sh, const SphereSpan& span,
+                 const SphereRay& ray) {
+  if (rect.empty()) return;
+  const int C = sh.channels;
+  const bool quads = vector_paths_available();
+  for (int j = rect.y0; j < rect.y1; ++j) {
+    int i0 = rect.x0, i1 = rect.x1;
+    if (!span(ys[j], i0, i1)) continue;
+    const std::size_t row = static_cast<std::size_t>(j) * tg.width;
+    int i = i0;
+#if defined(NDACATCH_RENDER_AVX2)
+    for (; quads && i + 4 <= i1; i += 4) {
+      double t[4];
+      float s[4];
+      const int mask = sphere_quad(ray, sh, xs.data() + i, ys[j], tg.depth + row + i, t, s);
+      for (int l = 0; l < 4; ++l)
+        if (mask & (1 << l)) write_pixel(tg, row + i + l, t[l], s[l], col, id, C);
+    }
+#endif
+    for (; i < i1; ++i) {
+      double t;
+      float s;
+      if (ray.hit(xs[i], ys[j], static_cast<double>(tg.depth[row + i]), sh, t, s)) write_pixel(tg, row + i, t, s, col, id, C);
+    }
+  }
+}
+
 void draw_sphere(const Camera& cam, const Eigen::Vector3d& center_w, double radius, const Eigen::Vector3d& rgb,
                  int id, const Rect& rect, Target& tg, const std::vector<double>& xs, const std::vector<double>& ys,
                  const Shade& sh) {
   const Eigen::Vector3d c = cam.world_to_camera() * center_w;
   if (c.squaredNorm() <= radius * radius) return;  // camera inside the sphere: nothing sensible to draw
-  const double k = c.squaredNorm() - radius * radius, inv_r = 1.0 / radius;
-  cast(rect, tg, xs, ys, surface_color(rgb, sh.channels), id, sh, SphereSpan(c, radius, cam),
-       [&](const Eigen::Vector3d& d, double tmax, double& t, Eigen::Vector3d& n) {
-         if (!ray_sphere(d, c, k, tmax, t)) return false;
-         n = (t * d - c) * inv_r;
-         return true;
-       });
+  const SphereRay ray{c, c.squaredNorm() - radius * radius, 1.0 / radius};
+  cast_sphere(rect, tg, xs, ys, surface_color(rgb, sh.channels), id, sh, SphereSpan(c, radius, cam), ray);
 }
 
 void draw_capsule(const Camera& cam, const Capsule& cap, const Rect& rect, Target& tg,
@@ -674,14 +773,15 @@ void Renderer::render_whole_again(const Scene& scene, std::uint8_t* out, std::si
   draw_frame(scene, out, opt, full(camera_));
 }
 
-// The noise of the frame's first `bytes` bytes from its draw: the field read
-// from the draw's offset (FixedField) or the independent noise keyed by it
-// (whose first n values do not depend on how many follow).
-const std::int8_t* Renderer::noise_of_frame(const RenderOptions& opt, std::size_t bytes) {
+// The frame's noise from its draw, indexed like the frame's bytes and valid
+// in bytes [first, end): the field read from the draw's offset (FixedField) or
+// the independent noise keyed by it (whose values there do not depend on
+// which other bytes are drawn).
+const std::int8_t* Renderer::noise_of_frame(const RenderOptions& opt, std::size_t first, std::size_t end) {
   if (!(opt.noise_std > 0)) return nullptr;
   if (opt.noise_model == NoiseModel::Independent) {
     noise_.resize(image_size());
-    sensor_noise(noise_draw_, opt.noise_std, noise_.data(), bytes);
+    sensor_noise(noise_draw_, opt.noise_std, noise_.data() + first, end - first, first);
     return noise_.data();
   }
   // Frames longer than the field wrap around it; the extension covers that.
@@ -699,7 +799,8 @@ void Renderer::draw_frame(const Scene& scene, std::uint8_t* out, const RenderOpt
   const std::size_t n = layer.image.size();
   // Noise is added while copying the static layer and while drawing the
   // dynamic primitives (after the blur's averaging, with blur).
-  const std::int8_t* noise = noise_of_frame(opt, static_cast<std::size_t>(clip.y1) * W * C);
+  const std::size_t row_bytes = static_cast<std::size_t>(W) * C;
+  const std::int8_t* noise = noise_of_frame(opt, clip.y0 * row_bytes, clip.y1 * row_bytes);
   const auto with_noise = [&](const std::uint8_t* src) {
     if (whole) return add_noise_span(src, noise, out, n);
     for (int j = clip.y0; j < clip.y1; ++j) {
@@ -844,6 +945,14 @@ void Renderer::draw_dynamic_blurred(const Scene& scene, const Layer& layer, std:
     for (std::size_t k = 0; k < rw; ++k) o[k] = to_u8(sum[k] * scale);
   }
 }
+
+namespace detail {
+namespace {
+std::atomic<bool> vector_raycast_on{true};
+}
+bool vector_raycast() { return vector_raycast_on.load(std::memory_order_relaxed); }
+void set_vector_raycast(bool on) { vector_raycast_on.store(on, std::memory_order_relaxed); }
+}  // namespace detail
 
 void render(const Camera& camera, const Scene& scene, std::uint8_t* out, std::size_t out_size,
             const RenderOptions& options) {

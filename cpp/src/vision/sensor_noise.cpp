@@ -1,5 +1,7 @@
 #include "ndacatch/vision/sensor_noise.hpp"
 
+#include "xorshift_jump.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -70,15 +72,7 @@ Scale scale_for(double std_dev) {
   return {static_cast<int>(std::lround(std::ldexp(c, 5))), 5};  // std 36 needs shift 7: not reached
 }
 
-std::uint64_t next(std::uint64_t& s0, std::uint64_t& s1) {
-  std::uint64_t a = s0;
-  const std::uint64_t b = s1;
-  const std::uint64_t result = a + b;
-  s0 = b;
-  a ^= a << 23;
-  s1 = a ^ b ^ (a >> 18) ^ (b >> 5);
-  return result;
-}
+using xorshift::next;
 
 int nibble_sum(std::uint64_t x, int nibbles) {
   int s = 0;
@@ -223,12 +217,19 @@ void check_out(const std::int8_t* out, std::size_t n) {
   if (!out && n > 0) throw std::invalid_argument("out must not be null");
 }
 
-// The last n % 16 values: one more block, cut.
-void tail(Seeds& s, const Scale& sc, std::int8_t* out, std::size_t n) {
+// Values [head, head + n) of one more block (head + n <= 16).
+void partial_block(Seeds& s, const Scale& sc, std::int8_t* out, std::size_t head, std::size_t n) {
   if (n == 0) return;
   std::int8_t block[kBlock];
   scalar_block(s, sc, block);
-  std::copy(block, block + n, out);
+  std::copy(block + head, block + head + n, out);
+}
+
+// The generators as they stand before block `blocks` of the stream.
+void skip_blocks(Seeds& s, std::uint64_t blocks) {
+  if (blocks == 0) return;
+  const auto r = xorshift::jump_polynomial(blocks);
+  for (int k = 0; k < kGenerators; ++k) xorshift::jump(r, s.s0[k], s.s1[k]);
 }
 
 }  // namespace
@@ -248,11 +249,18 @@ bool available(NoisePath path) {
   }
 }
 
-void sensor_noise_by(NoisePath path, std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n) {
+void sensor_noise_by(NoisePath path, std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n,
+                     std::size_t first) {
   if (!available(path)) throw std::invalid_argument("this noise path is not available on this machine");
   const Scale sc = scale_for(std_dev);
   check_out(out, n);
   Seeds s = seeds(key);
+  skip_blocks(s, first / kBlock);
+  if (const std::size_t head = first % kBlock; head > 0 && n > 0) {
+    const std::size_t m = std::min(n, kBlock - head);
+    partial_block(s, sc, out, head, m);
+    out += m, n -= m;
+  }
   const std::size_t blocks = n / kBlock;
   switch (path) {
 #if defined(NDACATCH_NOISE_AVX2)
@@ -264,17 +272,17 @@ void sensor_noise_by(NoisePath path, std::uint64_t key, double std_dev, std::int
     default:
       for (std::size_t b = 0; b < blocks; ++b) scalar_block(s, sc, out + b * kBlock);
   }
-  tail(s, sc, out + blocks * kBlock, n % kBlock);
+  partial_block(s, sc, out + blocks * kBlock, 0, n % kBlock);
 }
 
 }  // namespace detail
 
-void sensor_noise(std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n) {
+void sensor_noise(std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n, std::size_t first) {
   using detail::NoisePath;
   static const NoisePath best = detail::available(NoisePath::Avx2)   ? NoisePath::Avx2
                                 : detail::available(NoisePath::Sse2) ? NoisePath::Sse2
                                                                      : NoisePath::Scalar;
-  detail::sensor_noise_by(best, key, std_dev, out, n);
+  detail::sensor_noise_by(best, key, std_dev, out, n, first);
 }
 
 }  // namespace ndacatch

@@ -105,6 +105,26 @@ TEST(SensorNoise, VectorisedEqualsScalarAndKeyDecides) {
   EXPECT_NE(noise(5, 2.0, 4096), noise(6, 2.0, 4096));
 }
 
+// The jump-ahead (xorshift_jump.cpp) against the plain stream: a window of
+// values starting anywhere is the slice of the whole frame's values there.
+TEST(SensorNoise, AnyRangeIsTheSliceOfTheWholeStream) {
+  using detail::NoisePath;
+  const std::size_t total = 256 * 256 + 37;
+  std::vector<std::int8_t> whole(total);
+  detail::sensor_noise_by(NoisePath::Scalar, 1234, 2.0, whole.data(), total);
+  for (NoisePath path : {NoisePath::Scalar, NoisePath::Sse2, NoisePath::Avx2}) {
+    if (!detail::available(path)) continue;
+    for (std::size_t first : {0u, 1u, 15u, 16u, 17u, 255u, 4096u, 40000u, 65530u})
+      for (std::size_t n : {0u, 1u, 3u, 16u, 33u, 2000u}) {
+        if (first + n > total) continue;
+        std::vector<std::int8_t> part(n);
+        detail::sensor_noise_by(path, 1234, 2.0, part.data(), n, first);
+        EXPECT_TRUE(std::equal(part.begin(), part.end(), whole.begin() + static_cast<std::ptrdiff_t>(first)))
+            << "first " << first << " n " << n << " path " << static_cast<int>(path);
+      }
+  }
+}
+
 TEST(SensorNoise, NeighboursAreUncorrelated) {
   const auto v = noise(11, 4.0, 1 << 18);
   for (std::size_t lag : {1u, 8u, 16u, 256u}) {

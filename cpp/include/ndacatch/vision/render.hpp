@@ -155,7 +155,7 @@ class Renderer {
   void sync_work_depth(const Layer& active);
   const Layer& static_layer(const Scene& scene);
   void draw_frame(const Scene& scene, std::uint8_t* out, const RenderOptions& opt, const Rect& clip);
-  const std::int8_t* noise_of_frame(const RenderOptions& opt, std::size_t bytes);
+  const std::int8_t* noise_of_frame(const RenderOptions& opt, std::size_t first, std::size_t end);
   void draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise,
                     const Rect& clip);
   Rect exposure_rect(const Scene& scene, double exposure) const;
@@ -192,5 +192,13 @@ void render(const Camera& camera, const Scene& scene, std::uint8_t* out, std::si
 
 // Gray level a grayscale camera sees for an RGB colour.
 inline double luminance(const Eigen::Vector3d& rgb) { return 0.299 * rgb.x() + 0.587 * rgb.y() + 0.114 * rgb.z(); }
+
+namespace detail {
+// Whether the renderer casts a sphere's rays four at a time (AVX2, when the
+// CPU has it; on by default). Both ways give the same pixels bit for bit;
+// tests compare them by switching it off.
+bool vector_raycast();
+void set_vector_raycast(bool on);
+}  // namespace detail
 
 }  // namespace ndacatch

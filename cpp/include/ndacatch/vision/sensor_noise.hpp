@@ -33,10 +33,12 @@ enum class NoiseModel {
   Independent,
 };
 
-// Writes n values of noise with standard deviation std_dev (gray levels, in
-// [0, 36]) into out. Throws std::invalid_argument for a bad std_dev or a null
-// out with n > 0.
-void sensor_noise(std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n);
+// Writes values [first, first + n) of the noise keyed by `key`, with standard
+// deviation std_dev (gray levels, in [0, 36]), into out: the same values
+// whatever `first` (a window's rows cost their own length, not the rows
+// above them: the generators jump ahead). Throws std::invalid_argument for a
+// bad std_dev or a null out with n > 0.
+void sensor_noise(std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n, std::size_t first = 0);
 
 namespace detail {
 // The implementations, each giving the same values: plain C++, SSE2 and AVX2
@@ -44,7 +46,8 @@ namespace detail {
 // available; tests compare the others with Scalar.
 enum class NoisePath { Scalar, Sse2, Avx2 };
 bool available(NoisePath path);
-void sensor_noise_by(NoisePath path, std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n);
+void sensor_noise_by(NoisePath path, std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n,
+                     std::size_t first = 0);
 }  // namespace detail
 
 }  // namespace ndacatch

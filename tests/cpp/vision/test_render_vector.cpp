@@ -1,0 +1,91 @@
+// The renderer's four-lane sphere casts (AVX2) against its scalar casts: the
+// same pixels and ids bit for bit, for balls partly hidden by each other and
+// by static geometry, blurred and sharp, with and without noise, gray and
+// colour, and seen from close by.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "ndacatch/vision/camera.hpp"
+#include "ndacatch/vision/render.hpp"
+
+using namespace ndacatch;
+using Eigen::Vector3d;
+
+namespace {
+
+Scene balls(int k) {
+  Scene s;
+  Box table;
+  table.pose = Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.0, -0.255));
+  table.size = Vector3d(1.0, 0.6, 0.04);
+  table.color = Vector3d(90, 60, 30);
+  s.boxes.push_back(table);
+  for (int b = 0; b < 3; ++b) {
+    Sphere ball;
+    ball.center = Vector3d(0.25 - 0.01 * k + 0.02 * b, 0.01 * b, -0.05 + 0.004 * k - 0.015 * b);
+    ball.velocity = Vector3d(-2.0 + b, 0.5 * b, 1.0);
+    ball.radius = 0.031 - 0.008 * b;
+    ball.color = Vector3d(235, 200 - 40 * b, 120);
+    ball.dynamic = b != 2;  // one of them in the static layer
+    ball.id = 1 + b;
+    s.spheres.push_back(ball);
+  }
+  return s;
+}
+
+struct Frame {
+  std::vector<std::uint8_t> image;
+  std::vector<std::int32_t> ids;
+};
+
+std::vector<Frame> frames(const Camera& cam, bool vector, double noise, double exposure, bool window_ids) {
+  detail::set_vector_raycast(vector);
+  std::mt19937_64 rng(7);
+  Renderer r(cam);
+  std::vector<Frame> out;
+  for (int k = 0; k < 12; ++k) {
+    Frame f{std::vector<std::uint8_t>(static_cast<std::size_t>(cam.width()) * cam.height() * cam.channels()),
+            std::vector<std::int32_t>(static_cast<std::size_t>(cam.width()) * cam.height())};
+    RenderOptions o;
+    o.noise_std = noise;
+    o.noise_model = NoiseModel::Independent;
+    o.rng = &rng;
+    o.exposure = exposure;
+    o.subframes = 8;
+    o.pixel_area = exposure > 0;
+    o.ids = window_ids ? f.ids.data() : nullptr;
+    r.render(balls(k), f.image.data(), f.image.size(), o);
+    out.push_back(std::move(f));
+  }
+  detail::set_vector_raycast(true);
+  return out;
+}
+
+}  // namespace
+
+TEST(RenderVector, FourLaneSphereCastsGiveTheScalarPixels) {
+  const Camera far = Camera::high_speed_default(256, 256);
+  const Camera near = Camera::look_at(Vector3d(0.3, -0.08, 0.0), Vector3d(0.2, 0.0, -0.03), Vector3d::UnitZ(), 96,
+                                      80, 1.2, true);
+  for (const Camera* cam : {&far, &near})
+    for (double noise : {0.0, 2.0})
+      for (double exposure : {0.0, 1e-3})
+        for (bool ids : {false, true}) {
+          const auto a = frames(*cam, true, noise, exposure, ids), b = frames(*cam, false, noise, exposure, ids);
+          for (std::size_t k = 0; k < a.size(); ++k) {
+            EXPECT_EQ(a[k].image, b[k].image) << "frame " << k << " noise " << noise << " exposure " << exposure;
+            EXPECT_EQ(a[k].ids, b[k].ids) << "frame " << k;
+          }
+        }
+}
+
+TEST(RenderVector, TheBallIsDrawn) {  // the comparison above is not between two empty images
+  const Camera cam = Camera::high_speed_default(256, 256);
+  const auto f = frames(cam, true, 0.0, 0.0, true);
+  std::size_t ball = 0;
+  for (auto id : f[0].ids) ball += id == 1;
+  EXPECT_GT(ball, 100u);
+}
