@@ -62,6 +62,7 @@ struct Eye {
   Renderer renderer;
   BlobTracker tracker;
   std::vector<std::uint8_t> image;
+  bool image_whole = true;  // `image` is the whole frame (not only the tracker's window or rows)
   BallMeasurement m;
 };
 
@@ -238,6 +239,7 @@ void sense(TrialState& s, const TrialOptions& opt, StageTimes& times) {
     const PixelRect window = opt.window_render && !dropped ? e.tracker.window() : PixelRect{};
     s.render_options.window = window;
     timed_add(timing, render_us, [&] { e.renderer.render(s.scene, e.image.data(), e.image.size(), s.render_options); });
+    e.image_whole = window.empty() && s.render_options.noise_only_near_level < 0;
     if (dropped) continue;
     const double rendered = render_us;
     timed_add(timing, track_us, [&] { e.m = distorted(e, track(s, e, window, timing, render_us)); });
@@ -391,6 +393,10 @@ Trial::Trial(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, s
       n_ticks_(static_cast<int>(std::lround(sc.duration / sc.world.dt))) {
   partial_.seed = seed;
   partial_.draw = state_->draw;
+  // The tracker reads only which side of its threshold a pixel is on.
+  if (opt.window_render && !state_->eyes.empty())
+    state_->render_options.noise_only_near_level =
+        static_cast<int>(std::floor(state_->eyes.front().tracker.options().threshold));
   if (opt.log) partial_.log.resize(n_ticks_, hand.n_joints(), state_->n_arm);
 }
 
@@ -472,7 +478,14 @@ int checked_camera(int camera, int cameras) {
 }  // namespace
 
 const std::vector<std::uint8_t>& Trial::image(int camera) const {
-  return state_->eyes[checked_camera(camera, cameras())].image;
+  Eye& e = state_->eyes[checked_camera(camera, cameras())];
+  if (!e.image_whole) {  // a window, or rows without their noise: the whole frame, as it was seen
+    RenderOptions whole = state_->render_options;
+    whole.noise_only_near_level = -1;
+    e.renderer.render_whole_again(state_->scene, e.image.data(), e.image.size(), whole);
+    e.image_whole = true;
+  }
+  return e.image;
 }
 const Camera& Trial::camera(int camera) const { return state_->eyes[checked_camera(camera, cameras())].camera; }
 const BallMeasurement& Trial::measurement(int camera) const {

@@ -774,18 +774,53 @@ void Renderer::render_whole_again(const Scene& scene, std::uint8_t* out, std::si
 }
 
 // The frame's noise from its draw, indexed like the frame's bytes and valid
-// in bytes [first, end): the field read from the draw's offset (FixedField) or
-// the independent noise keyed by it (whose values there do not depend on
-// which other bytes are drawn).
-const std::int8_t* Renderer::noise_of_frame(const RenderOptions& opt, std::size_t first, std::size_t end) {
+// in the runs of rows `rows`: the field read from the draw's offset
+// (FixedField) or the independent noise keyed by it (whose values there do
+// not depend on which other bytes are drawn).
+const std::int8_t* Renderer::noise_of_frame(const RenderOptions& opt, const std::vector<std::pair<int, int>>& rows) {
   if (!(opt.noise_std > 0)) return nullptr;
   if (opt.noise_model == NoiseModel::Independent) {
     noise_.resize(image_size());
-    sensor_noise(noise_draw_, opt.noise_std, noise_.data() + first, end - first, first);
+    const std::size_t row_bytes = static_cast<std::size_t>(camera_.width()) * camera_.channels();
+    for (const auto& [first, end] : rows)
+      sensor_noise(noise_draw_, opt.noise_std, noise_.data() + first * row_bytes, (end - first) * row_bytes,
+                   first * row_bytes);
     return noise_.data();
   }
   // Frames longer than the field wrap around it; the extension covers that.
   return scaled_field(opt.noise_std, image_size()) + static_cast<std::size_t>(noise_draw_ % kNoiseField);
+}
+
+// The rows of `clip` that get the frame's noise, as runs (noise_rows_): all
+// of them, or with noise_only_near_level those where a static pixel lies
+// within the noise's reach of the level or a dynamic primitive may be drawn.
+void Renderer::find_noise_rows(const Scene& scene, const Layer& layer, const RenderOptions& opt, const Rect& clip) {
+  noise_rows_.clear();
+  if (opt.noise_only_near_level < 0 || opt.noise_model != NoiseModel::Independent || camera_.channels() != 1) {
+    noise_rows_.emplace_back(clip.y0, clip.y1);
+    return;
+  }
+  const int level = opt.noise_only_near_level, reach = sensor_noise_bound(opt.noise_std);
+  const int W = camera_.width(), H = camera_.height();
+  const std::array<long, 5> key{static_renders_, layer_updates_, top_active_, level, reach};
+  if (key != near_rows_key_) {
+    near_rows_.assign(H, 0);
+    for (int j = 0; j < H; ++j) {
+      const std::uint8_t* row = layer.image.data() + static_cast<std::size_t>(j) * W;
+      bool near = false;
+      for (int i = 0; i < W; ++i) near |= row[i] > level - reach && row[i] <= level + reach;
+      near_rows_[j] = near;
+    }
+    near_rows_key_ = key;
+  }
+  const Rect dynamic = any_dynamic(scene) ? exposure_rect(scene, opt.exposure) : Rect{};
+  for (int j = clip.y0; j < clip.y1; ++j) {
+    if (!near_rows_[j] && !(j >= dynamic.y0 && j < dynamic.y1)) continue;
+    if (!noise_rows_.empty() && noise_rows_.back().second == j)
+      ++noise_rows_.back().second;
+    else
+      noise_rows_.emplace_back(j, j + 1);
+  }
 }
 
 // The pixels of `clip` of the frame: the static layer, the dynamic
@@ -798,14 +833,22 @@ void Renderer::draw_frame(const Scene& scene, std::uint8_t* out, const RenderOpt
   const bool whole = clip.w() == W && clip.h() == camera_.height();
   const std::size_t n = layer.image.size();
   // Noise is added while copying the static layer and while drawing the
-  // dynamic primitives (after the blur's averaging, with blur).
-  const std::size_t row_bytes = static_cast<std::size_t>(W) * C;
-  const std::int8_t* noise = noise_of_frame(opt, clip.y0 * row_bytes, clip.y1 * row_bytes);
+  // dynamic primitives (after the blur's averaging, with blur), on the rows
+  // of noise_rows_ (the other rows are copied).
+  if (opt.noise_std > 0) find_noise_rows(scene, layer, opt, clip);
+  const std::int8_t* noise = noise_of_frame(opt, noise_rows_);
   const auto with_noise = [&](const std::uint8_t* src) {
-    if (whole) return add_noise_span(src, noise, out, n);
+    if (whole && noise_rows_.size() == 1 && noise_rows_[0] == std::pair{0, camera_.height()})
+      return add_noise_span(src, noise, out, n);
+    const std::size_t len = static_cast<std::size_t>(clip.w()) * C;
+    std::size_t r = 0;
     for (int j = clip.y0; j < clip.y1; ++j) {
+      while (r < noise_rows_.size() && noise_rows_[r].second <= j) ++r;
       const std::size_t o = (static_cast<std::size_t>(j) * W + clip.x0) * C;
-      add_noise_span(src + o, noise + o, out + o, static_cast<std::size_t>(clip.w()) * C);
+      if (r < noise_rows_.size() && noise_rows_[r].first <= j)
+        add_noise_span(src + o, noise + o, out + o, len);
+      else if (src != out)
+        std::memcpy(out + o, src + o, len);
     }
   };
   if (noise && S == 1)

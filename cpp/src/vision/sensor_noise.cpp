@@ -277,6 +277,14 @@ void sensor_noise_by(NoisePath path, std::uint64_t key, double std_dev, std::int
 
 }  // namespace detail
 
+int sensor_noise_bound(double std_dev) {
+  const Scale sc = scale_for(std_dev);
+  // value() at t = +-kOffset with the largest and the smallest dither.
+  const int high = (kOffset * sc.multiplier + (31 << (sc.shift - 5))) >> sc.shift;
+  const int low = (-kOffset * sc.multiplier + (1 << (sc.shift - 5))) >> sc.shift;
+  return std::min(std::max(high, -low), 128);
+}
+
 void sensor_noise(std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n, std::size_t first) {
   using detail::NoisePath;
   static const NoisePath best = detail::available(NoisePath::Avx2)   ? NoisePath::Avx2

@@ -8,6 +8,7 @@
 
 #include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/trial/trial.hpp"
+#include "ndacatch/vision/blob_tracker.hpp"
 
 #include "fixtures.hpp"
 
@@ -86,4 +87,23 @@ TEST(UnreadVision, PredictiveModeOutcomesAndStatesAreUnchanged) {
   sc.mode = Mode::Predictive;
   static const CatchPlan plan = plan_catch_grasps(nda(), planner_options(sc));
   for (std::uint64_t seed : {1, 5}) check_mode(sc, plan, seed);
+}
+
+// A tick that rendered only the tracker's window, or whole rows without their
+// noise, still shows the whole frame through Trial::image.
+TEST(UnreadVision, ImagesAreTheWholeFramesThroughout) {
+  TrialOptions windowed;
+  windowed.skip_unread_vision = false;
+  windowed.log = false;
+  TrialOptions whole = windowed;
+  whole.window_render = false;
+  Trial a(paper(), nda(), paper_plan(), 11, whole), b(paper(), nda(), paper_plan(), 11, windowed);
+  int ticks = 0, tracked = 0;
+  while (a.tick() && b.tick() && ticks < 450) {
+    ++ticks;
+    tracked += b.measurement(0).found;
+    if (ticks % 3 == 0) ASSERT_EQ(a.image(0), b.image(0)) << "tick " << ticks;
+  }
+  EXPECT_EQ(ticks, 450);
+  EXPECT_GT(tracked, 100);  // windows were in use
 }

@@ -134,3 +134,29 @@ TEST(RenderWindow, UpdateWindowNeedsATrack) {
   EXPECT_THROW(t.update_window(img.data(), 64, 64), std::invalid_argument);
   EXPECT_THROW(t.update_window(img.data(), 32, 64), std::invalid_argument);
 }
+
+// noise_only_near_level: a frame whose far rows get no noise has every pixel
+// on the side of the level the whole noisy frame has it on, so the tracker
+// measures the same; and some rows were indeed left without noise.
+TEST(RenderWindow, NoiseOnlyNearTheLevelKeepsEveryPixelOnItsSide) {
+  const Camera cam = Camera::high_speed_default(256, 256);
+  Renderer whole(cam), banded(cam);
+  BlobTracker ta(cam), tb(cam);
+  std::mt19937_64 rng_a(5), rng_b(5);
+  std::vector<std::uint8_t> a(whole.image_size()), b(banded.image_size());
+  const int level = static_cast<int>(std::floor(BlobTrackerOptions{}.threshold));
+  long skipped = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Scene s = frame_scene(k);
+    RenderOptions oa = realistic(NoiseModel::Independent, rng_a), ob = realistic(NoiseModel::Independent, rng_b);
+    ob.noise_only_near_level = level;
+    whole.render(s, a.data(), a.size(), oa);
+    banded.render(s, b.data(), b.size(), ob);
+    for (std::size_t p = 0; p < a.size(); ++p) {
+      ASSERT_EQ(a[p] > level, b[p] > level) << "pixel " << p << " of frame " << k;
+      skipped += a[p] != b[p];
+    }
+    EXPECT_TRUE(same(ta.update(a.data(), 256, 256), tb.update(b.data(), 256, 256))) << "frame " << k;
+  }
+  EXPECT_GT(skipped, 30 * 256 * 100);  // most rows went without noise
+}

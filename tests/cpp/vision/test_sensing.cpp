@@ -4,7 +4,9 @@
 // estimate, a rigidly moved rig's triangulation, radial distortion).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <tuple>
@@ -321,4 +323,17 @@ TEST(PixelArea, EdgePixelsTakeTheCoveredFractionAndTheSumIsTheArea) {
   const double perimeter = 2 * M_PI * std::sqrt(image.area / M_PI);  // ~70 px
   EXPECT_GT(partial, 0.8 * perimeter);
   EXPECT_EQ(std::get<2>(rendered(false)), 0);  // centre sampling: every pixel all or nothing
+}
+
+TEST(SensorNoiseBound, NoValueIsBeyondItAndItIsTheTail) {
+  for (double sd : {0.5, 2.0, 7.0}) {
+    std::vector<std::int8_t> v(1 << 20);
+    sensor_noise(3, sd, v.data(), v.size());
+    int worst = 0;
+    for (auto x : v) worst = std::max(worst, std::abs(static_cast<int>(x)));
+    const int bound = sensor_noise_bound(sd);
+    EXPECT_LE(worst, bound) << sd;
+    EXPECT_LE(bound, std::ceil(4.4 * sd) + 1) << sd;  // the sum of seven nibbles stops at 4.3 std
+    EXPECT_GE(bound, std::floor(4.2 * sd)) << sd;
+  }
 }

@@ -82,7 +82,9 @@ struct TrialOptions {
   // same outcome and events: the controller reads none of it).
   bool skip_unread_vision = true;
   // Render only the tracker's window while it tracks, and the whole frame
-  // only when it must search it: the same measurements as whole frames.
+  // only when it must search it, and there add the noise only to rows where
+  // it can move a pixel across the tracker's threshold: the same
+  // measurements as whole noisy frames (Trial::image completes the frame).
   bool window_render = true;
 };
 
@@ -138,7 +140,9 @@ class Trial {
   // The cameras (1, or the stereo pair of the predictive modes): each one's
   // nominal model (what the tracker uses; the images come through it with the
   // drawn calibration error), this tick's image (row-major, width * height *
-  // channels bytes) and what the tracker measured in it.
+  // channels bytes: the whole frame as the camera saw it, completed on
+  // demand where the tick rendered only what the tracker reads) and what the
+  // tracker measured in it.
   int cameras() const;
   const Camera& camera(int camera) const;
   const std::vector<std::uint8_t>& image(int camera) const;

@@ -16,9 +16,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "ndacatch/vision/camera.hpp"
@@ -100,6 +102,14 @@ struct RenderOptions {
   // exactly as in the whole frame; the rest of the output (and of ids) is
   // left as it was. The frame's noise is drawn as for a whole frame.
   PixelRect window;
+  // For a reader that sees only which side of a gray level each pixel is on
+  // (the tracker: pixel > level). >= 0, with Independent noise on a gray
+  // camera: rows where neither the static layer nor a dynamic primitive has
+  // a pixel within the noise's reach of the level (sensor_noise_bound) get
+  // no noise, and theirs is not drawn: every pixel is on the side of the
+  // level it is on in the noisy frame, and the other rows are exact. -1:
+  // every row gets its noise.
+  int noise_only_near_level = -1;
 };
 
 // Renders with a cache of the static part. One Renderer per camera and trial
@@ -155,7 +165,8 @@ class Renderer {
   void sync_work_depth(const Layer& active);
   const Layer& static_layer(const Scene& scene);
   void draw_frame(const Scene& scene, std::uint8_t* out, const RenderOptions& opt, const Rect& clip);
-  const std::int8_t* noise_of_frame(const RenderOptions& opt, std::size_t first, std::size_t end);
+  const std::int8_t* noise_of_frame(const RenderOptions& opt, const std::vector<std::pair<int, int>>& rows);
+  void find_noise_rows(const Scene& scene, const Layer& layer, const RenderOptions& opt, const Rect& clip);
   void draw_dynamic(const Scene& scene, std::uint8_t* out, std::int32_t* ids, const std::int8_t* noise,
                     const Rect& clip);
   Rect exposure_rect(const Scene& scene, double exposure) const;
@@ -184,6 +195,12 @@ class Renderer {
   // The frame's independent noise (NoiseModel::Independent).
   std::vector<std::int8_t> noise_;
   std::uint64_t noise_draw_ = 0;  // the last frame's draw: its noise key or field offset
+  // The frame's rows that get noise, as runs [first, end) within the clip.
+  std::vector<std::pair<int, int>> noise_rows_;
+  // Per row of the static layer: a pixel within the noise's reach of the
+  // level (noise_only_near_level), for the layer and (level, reach) of the key.
+  std::vector<char> near_rows_;
+  std::array<long, 5> near_rows_key_{-1, -1, -1, -1, -1};
 };
 
 // One-shot rendering without a persistent cache (everything rasterised).

@@ -40,6 +40,11 @@ enum class NoiseModel {
 // bad std_dev or a null out with n > 0.
 void sensor_noise(std::uint64_t key, double std_dev, std::int8_t* out, std::size_t n, std::size_t first = 0);
 
+// The largest |value| sensor_noise writes for std_dev (its tails are cut at
+// about 4.3 std): a pixel further than this from a level stays on its side
+// of it whatever the noise.
+int sensor_noise_bound(double std_dev);
+
 namespace detail {
 // The implementations, each giving the same values: plain C++, SSE2 and AVX2
 // (chosen at run time when the CPU has it). sensor_noise uses the fastest
