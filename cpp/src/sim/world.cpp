@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <tuple>
 
@@ -404,6 +405,18 @@ void World::build_hand() {
 // The broadphase group of the hand's colliders (beyond Bullet's predefined ones).
 constexpr int kHandGroup = 64;
 
+namespace {
+// The farthest a primitive reaches from its own origin.
+double extent(const Primitive& p) {
+  switch (p.kind) {
+    case Primitive::Kind::Sphere: return p.radius;
+    case Primitive::Kind::Cylinder: return std::hypot(p.length / 2, p.radius);
+    case Primitive::Kind::Box: return p.size.norm() / 2;
+  }
+  return 0.0;
+}
+}  // namespace
+
 // Colliders: a compound of the link's primitives, placed relative to its COM.
 void World::build_colliders() {
   btMultiBody& mb = *bt_->hand;
@@ -415,6 +428,7 @@ void World::build_colliders() {
     bt_->own(compound);
     for (const auto& p : L.collisions)
       compound->addChildShape(bt(Eigen::Isometry3d(Eigen::Translation3d(-L.com) * p.origin)), bt_->own(make_shape(p)));
+    for (const auto& p : L.collisions) link_reach_ = std::max(link_reach_, p.origin.translation().norm() + extent(p));
     auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, l - 1);
     col->setCollisionShape(compound);
     col->setFriction(options_.ball.friction);  // enters Bullet's rolling-friction product with the ball's
@@ -582,6 +596,8 @@ void World::reset() {
   build();
   steps_ = 0;
   bounced_ = false;
+  hand_asleep_ = false;
+  rest_steps_ = 0;
   hand_impedance_ = {};
   set_arm_state(options_.arm_q_initial);
   set_hand_state(options_.q_initial);
@@ -589,28 +605,84 @@ void World::reset() {
   set_ball(r.position, r.velocity, r.spin);
 }
 
+namespace {
+// The hand counts as at rest below this joint speed (rad/s, m/s) over this
+// many steps in a row (one is not enough: a hand placed at rest starts to
+// sag under gravity): its residual settling after the start is ~1e-13 within
+// 0.15 s.
+constexpr double kRestSpeed = 1e-9;
+constexpr int kRestSteps = 10;
+// The ball counts as far beyond a link's reach plus what it flies in this
+// time, plus a gap: the hand wakes 20 ticks before any contact could start.
+constexpr double kWakeLead = 0.02, kWakeGap = 0.01;
+
+bool at_rest(const JointReference& ref) {
+  return ref.velocity().isZero() && ref.position() == ref.target();
+}
+}  // namespace
+
 void World::step(int n) {
   if (n < 0) throw std::invalid_argument("step count must be >= 0");
   btMultiBody& mb = *bt_->hand;
   for (int s = 0; s < n; ++s) {
-    // The inertia about a joint changes several-fold as a finger curls;
-    // gains from a stale value would make the explicit servo ring or diverge.
-    // One set of link poses serves both groups.
-    const auto T = hand_.link_poses(q());
-    static const std::vector<double> none;
-    static InputShaper pass_through;
-    servo(mb, advance(reference_, pass_through, options_.dt), joint_link_, hand_.joints(), hand_, T, options_,
-          {hand_motors_, bt_->hand_motor_rows, none, nullptr, hand_gains()});
-    if (hand_.n_arm_joints() > 0)
-      servo(mb, advance(arm_reference_, arm_shaper_, options_.dt), arm_link_, hand_.arm_joints(), hand_, T, options_,
-            {arm_motors_, bt_->arm_motor_rows, arm_added_mass_, &arm_compliance_,
-             {options_.servo.bandwidth_hz, options_.servo.damping_ratio}});
+    if (hand_asleep_ && !(settled(asleep_poses_))) set_hand_asleep(false);
+    if (!hand_asleep_) {
+      // The inertia about a joint changes several-fold as a finger curls;
+      // gains from a stale value would make the explicit servo ring or diverge.
+      // One set of link poses serves both groups.
+      const auto T = hand_.link_poses(q());
+      static const std::vector<double> none;
+      static InputShaper pass_through;
+      servo(mb, advance(reference_, pass_through, options_.dt), joint_link_, hand_.joints(), hand_, T, options_,
+            {hand_motors_, bt_->hand_motor_rows, none, nullptr, hand_gains()});
+      if (hand_.n_arm_joints() > 0)
+        servo(mb, advance(arm_reference_, arm_shaper_, options_.dt), arm_link_, hand_.arm_joints(), hand_, T,
+              options_, {arm_motors_, bt_->arm_motor_rows, arm_added_mass_, &arm_compliance_,
+                         {options_.servo.bandwidth_hz, options_.servo.damping_ratio}});
+      rest_steps_ = options_.sleep_settled_hand && settled(T) ? rest_steps_ + 1 : 0;
+      if (rest_steps_ >= kRestSteps) {
+        asleep_poses_ = T;
+        set_hand_asleep(true);  // from the next step: this one's torques are applied
+      }
+    }
     bt_->ball->applyCentralForce(bt(aerodynamic_force(options_.air, options_.ball.radius, ball_velocity(), ball_spin())));
     bt_->world->stepSimulation(options_.dt, 0);  // exactly one internal step; clears the torques
     sync_arm();
     resolve_table();
     ++steps_;
   }
+}
+
+
+// The references at rest on their targets (no move under way or asked for),
+// the joints still, and the ball far.
+bool World::settled(const std::vector<Eigen::Isometry3d>& T) const {
+  if (!at_rest(reference_) || qd().cwiseAbs().maxCoeff() >= kRestSpeed) return false;
+  if (hand_.n_arm_joints() > 0 &&
+      (!at_rest(arm_reference_) || arm_qd().cwiseAbs().maxCoeff() >= kRestSpeed || arm_shaper_.delay_ticks() > 0))
+    return false;
+  return ball_far(T);
+}
+
+bool World::ball_far(const std::vector<Eigen::Isometry3d>& T) const {
+  const Eigen::Vector3d p = ball_position();
+  const double reach = link_reach_ + options_.ball.radius + ball_velocity().norm() * kWakeLead + kWakeGap;
+  for (const auto& pose : T)
+    if ((pose.translation() - p).norm() < reach) return false;
+  return true;
+}
+
+// Bullet skips a multibody whose colliders are ISLAND_SLEEPING; with
+// can-sleep on and an infinite threshold its own motion check keeps it so.
+void World::set_hand_asleep(bool asleep) {
+  btMultiBody& mb = *bt_->hand;
+  hand_asleep_ = asleep;
+  rest_steps_ = 0;
+  mb.setCanSleep(asleep);
+  mb.setSleepThreshold(asleep ? std::numeric_limits<double>::infinity() : 0.0);
+  mb.setSleepTimeout(0.0);
+  asleep ? mb.goToSleep() : mb.wakeUp();
+  for (auto& c : bt_->colliders) c->forceActivationState(asleep ? ISLAND_SLEEPING : ACTIVE_TAG);
 }
 
 TableSurface table_surface(const BallParams& ball, const TableParams& table) {
@@ -733,6 +805,8 @@ void place_joints(btMultiBody& mb, const std::vector<int>& links, const Eigen::V
 // starts at rest.
 void World::set_arm_state(const Eigen::VectorXd& q_a) {
   hand_.set_arm_q(q_a);  // checks size, NaN and limits
+  if (hand_asleep_) set_hand_asleep(false);
+  rest_steps_ = 0;  // placed at rest is not settled under its loads
   Eigen::VectorXd load = q_a;
   const auto T = hand_.link_poses(q());
   for (std::size_t k = 0; k < arm_compliance_.size(); ++k) {
@@ -751,6 +825,8 @@ void World::set_arm_state(const Eigen::VectorXd& q_a) {
 
 void World::set_hand_state(const Eigen::VectorXd& q) {
   hand_.check_q(q, "q");
+  if (hand_asleep_) set_hand_asleep(false);
+  rest_steps_ = 0;  // placed at rest is not settled under its loads
   place_joints(*bt_->hand, joint_link_, q);
   reference_.reset(q);
 }

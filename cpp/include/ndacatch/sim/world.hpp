@@ -124,6 +124,11 @@ struct WorldOptions {
   // Sideways velocity (m/s, along y) the first table bounce gives the ball: the
   // seed's failure cause, a rubber ball's bounce leaving the vertical plane.
   double bounce_lateral_velocity = 0.0;
+  // A hand (and arm) at rest on its reference, with the ball far from it,
+  // sleeps in Bullet: not integrated, its servo and motor rows not solved,
+  // until the reference moves or the ball comes within reach. It freezes a
+  // residual drift of ~1e-13 rad/s; the ball's flight is the same bit for bit.
+  bool sleep_settled_hand = true;
 };
 
 // Throws std::invalid_argument naming the first quantity out of its limits by
@@ -203,6 +208,10 @@ class World {
   void add_motor_rows();  // Bullet's velocity loops of the motor-driven joints
   void build_ball_and_backdrop();
   void resolve_table();
+  // The settled hand's sleep (WorldOptions::sleep_settled_hand), decided per step.
+  bool settled(const std::vector<Eigen::Isometry3d>& T) const;
+  bool ball_far(const std::vector<Eigen::Isometry3d>& T) const;
+  void set_hand_asleep(bool asleep);
   HandModel hand_;  // a copy: the world owns everything it steps
   WorldOptions options_;
   std::unique_ptr<Bullet> bt_;
@@ -217,6 +226,10 @@ class World {
   ServoGains hand_impedance_;  // bandwidth 0: the options' servo
   long steps_ = 0;
   bool bounced_ = false;  // the first table impact happened
+  bool hand_asleep_ = false;
+  int rest_steps_ = 0;  // awake steps in a row the hand was settled
+  std::vector<Eigen::Isometry3d> asleep_poses_;  // the links' poses the hand sleeps in
+  double link_reach_ = 0;  // m: the farthest a link's colliders reach from its frame
 };
 
 }  // namespace ndacatch
