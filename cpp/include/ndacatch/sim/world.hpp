@@ -160,6 +160,7 @@ class World {
   void step(int n = 1);
   void reset();  // back to t = 0: the ball on its stand, the hand at q_initial
   double time() const { return steps_ * options_.dt; }
+  bool hand_asleep() const { return hand_asleep_; }  // WorldOptions::sleep_settled_hand
   long steps() const { return steps_; }
 
   void set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
