@@ -42,14 +42,26 @@ Placed place(const Primitive& p, const Eigen::Isometry3d& link_pose, int link) {
   return w;
 }
 
+// Signed distance of a point in the box's own frame to the box.
+double local_box_distance(const Eigen::Vector3d& local, const Eigen::Vector3d& size) {
+  const Eigen::Vector3d d = local.cwiseAbs() - size / 2;
+  const double outside = d.cwiseMax(0.0).norm();
+  const double inside = std::min(d.maxCoeff(), 0.0);
+  return outside + inside;
+}
+
 // Gap between a capsule and a box: the distance to a convex set is convex
 // along the segment, so a ternary search finds its minimum.
 double capsule_box(const Placed& c, const Placed& box) {
-  auto f = [&](double t) { return point_box_distance(c.a + t * (c.b - c.a), box.pose, box.size); };
+  const Eigen::Isometry3d to_box = box.pose.inverse();
+  auto f = [&](double t) { return local_box_distance(to_box * (c.a + t * (c.b - c.a)), box.size); };
   double lo = 0, hi = 1;
   for (int i = 0; i < 40 && (c.b - c.a).norm() > 0; ++i) {
     const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-    (f(m1) < f(m2) ? hi : lo) = (f(m1) < f(m2) ? m2 : m1);
+    if (f(m1) < f(m2))
+      hi = m2;
+    else
+      lo = m1;
   }
   return std::min({f(0), f(1), f((lo + hi) / 2)}) - c.radius;
 }
@@ -102,11 +114,7 @@ double segment_segment_distance(const Eigen::Vector3d& p1, const Eigen::Vector3d
 }
 
 double point_box_distance(const Eigen::Vector3d& p, const Eigen::Isometry3d& box, const Eigen::Vector3d& size) {
-  const Eigen::Vector3d local = box.inverse() * p;
-  const Eigen::Vector3d d = local.cwiseAbs() - size / 2;
-  const double outside = d.cwiseMax(0.0).norm();
-  const double inside = std::min(d.maxCoeff(), 0.0);
-  return outside + inside;
+  return local_box_distance(box.inverse() * p, size);
 }
 
 Clearance hand_clearance(const HandModel& hand, const Eigen::Ref<const Eigen::VectorXd>& q,
