@@ -226,26 +226,41 @@ void HandModel::check_q(const Eigen::Ref<const Eigen::VectorXd>& q, const char* 
   if (!q.allFinite()) throw std::invalid_argument(std::string(name) + " contains NaN or infinite values");
 }
 
+// T[l] from its parent's pose (already in T) and its joint's value.
+void HandModel::place_link(const Eigen::Ref<const Eigen::VectorXd>& q, int l, std::vector<Eigen::Isometry3d>& T) const {
+  const HandLink& L = links_[l];
+  T[l] = T[L.parent] * L.origin;
+  const HandJoint* J = L.joint >= 0 ? &joints_[L.joint] : L.arm_joint >= 0 ? &arm_joints_[L.arm_joint] : nullptr;
+  if (J) {
+    const double a = L.joint >= 0 ? q(L.joint) : arm_q_(L.arm_joint);
+    if (J->prismatic) T[l].translation() += T[l].linear() * (a * L.axis);
+    else T[l].linear() = T[l].linear() * Eigen::AngleAxisd(a, L.axis).toRotationMatrix();
+  }
+}
+
 std::vector<Eigen::Isometry3d> HandModel::link_poses(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   check_q(q);
   std::vector<Eigen::Isometry3d> T(links_.size());
   T[0] = base_;
-  for (std::size_t l = 1; l < links_.size(); ++l) {
-    const HandLink& L = links_[l];
-    T[l] = T[L.parent] * L.origin;
-    const HandJoint* J = L.joint >= 0 ? &joints_[L.joint] : L.arm_joint >= 0 ? &arm_joints_[L.arm_joint] : nullptr;
-    if (J) {
-      const double a = L.joint >= 0 ? q(L.joint) : arm_q_(L.arm_joint);
-      if (J->prismatic) T[l].translation() += T[l].linear() * (a * L.axis);
-      else T[l].linear() = T[l].linear() * Eigen::AngleAxisd(a, L.axis).toRotationMatrix();
-    }
-  }
+  for (int l = 1; l < static_cast<int>(links_.size()); ++l) place_link(q, l, T);
+  return T;
+}
+
+// The poses of `link` and its ancestors (the same products as link_poses;
+// the other entries are left unset): what one point's kinematics needs.
+std::vector<Eigen::Isometry3d> HandModel::chain_poses(const Eigen::Ref<const Eigen::VectorXd>& q, int link) const {
+  if (link < 0 || link >= static_cast<int>(links_.size())) throw std::invalid_argument("link index out of range");
+  check_q(q);
+  std::vector<Eigen::Isometry3d> T(links_.size());
+  T[0] = base_;
+  std::vector<int> path;
+  for (int l = link; l > 0; l = links_[l].parent) path.push_back(l);
+  for (auto it = path.rbegin(); it != path.rend(); ++it) place_link(q, *it, T);
   return T;
 }
 
 Eigen::Isometry3d HandModel::link_pose(const Eigen::Ref<const Eigen::VectorXd>& q, int link) const {
-  if (link < 0 || link >= static_cast<int>(links_.size())) throw std::invalid_argument("link index out of range");
-  return link_poses(q)[link];
+  return chain_poses(q, link)[link];
 }
 
 Eigen::Vector3d HandModel::point_position(const Eigen::Ref<const Eigen::VectorXd>& q, int link,
@@ -255,8 +270,8 @@ Eigen::Vector3d HandModel::point_position(const Eigen::Ref<const Eigen::VectorXd
 
 Eigen::Matrix3Xd HandModel::point_jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, int link,
                                            const Eigen::Vector3d& point) const {
-  const auto T = link_poses(q);
-  const Eigen::Vector3d p = T.at(link) * point;
+  const auto T = chain_poses(q, link);
+  const Eigen::Vector3d p = T[link] * point;
   Eigen::Matrix3Xd Jp = Eigen::Matrix3Xd::Zero(3, n_joints());
   for (int j : chain_[link]) {
     const int l = joints_[j].link;

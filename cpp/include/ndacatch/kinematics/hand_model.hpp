@@ -142,6 +142,8 @@ class HandModel {
   void check_q(const Eigen::Ref<const Eigen::VectorXd>& q, const char* name = "q") const;
 
  private:
+  void place_link(const Eigen::Ref<const Eigen::VectorXd>& q, int l, std::vector<Eigen::Isometry3d>& T) const;
+  std::vector<Eigen::Isometry3d> chain_poses(const Eigen::Ref<const Eigen::VectorXd>& q, int link) const;
   void add_finger(int tip, std::size_t palm_depth, const std::vector<HandJoint>& joints, std::vector<int>& remap);
 
   std::string name_;
