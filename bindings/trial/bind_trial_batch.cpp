@@ -11,10 +11,19 @@ void init_trial_batch(py::module_& m) {
   py::class_<TrialBatch>(m, "TrialBatch",
                          "N trials of one scenario stepped together by a pool of C++ threads (see "
                          "ndacatch/trial/trial_batch.hpp); the scenario, hand and plan are kept alive by it.")
-      .def(py::init<const Scenario&, const HandModel&, const CatchPlan&, int, int>(), py::arg("scenario"),
-           py::arg("hand"), py::arg("plan"), py::arg("size"), py::arg("threads"), py::keep_alive<1, 2>(),
+      .def(py::init([](const Scenario& sc, const HandModel& hand, const CatchPlan& plan, int size, int threads,
+                       bool skip_hold_vision, bool skip_unread_vision) {
+             TrialOptions o = TrialBatch::policy_options();
+             o.skip_hold_vision = skip_hold_vision;
+             o.skip_unread_vision = skip_unread_vision;
+             return std::make_unique<TrialBatch>(sc, hand, plan, size, threads, o);
+           }),
+           py::arg("scenario"), py::arg("hand"), py::arg("plan"), py::arg("size"), py::arg("threads"),
+           py::arg("skip_hold_vision") = false, py::arg("skip_unread_vision") = false, py::keep_alive<1, 2>(),
            py::keep_alive<1, 3>(), py::keep_alive<1, 4>(),
-           "`size` trials, none started, stepped by `threads` threads in all (the caller's among them).")
+           "`size` trials, none started, stepped by `threads` threads in all (the caller's among them). The\n"
+           "cameras run on every tick, but not in the built-in controller's hold with skip_hold_vision, nor\n"
+           "where it reads no frame with skip_unread_vision (run_trial's cameras; see Trial).")
       .def_property_readonly("size", &TrialBatch::size, "Trials in the batch.")
       .def_property_readonly("threads", &TrialBatch::threads, "Threads stepping them.")
       .def_property_readonly("observation_size", &TrialBatch::observation_size, "Length of one observation row.")

@@ -110,17 +110,21 @@ void init_trial_stepping(py::module_& m) {
                       "One catching trial stepped a tick at a time (what run_trial runs to the end); the scenario, "
                       "hand and plan are kept alive by it. See ndacatch.envs for the Gymnasium environment.");
   c.def(py::init([](const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed, bool log,
-                    bool time_stages) {
+                    bool time_stages, bool skip_hold_vision, bool skip_unread_vision) {
           TrialOptions o;
           o.log = log;
           o.time_stages = time_stages;
-          o.skip_unread_vision = false;  // a policy sees the ball on every tick
+          o.skip_hold_vision = skip_hold_vision;
+          o.skip_unread_vision = skip_unread_vision;  // off by default: a policy sees the ball on every tick
           return std::make_unique<Trial>(sc, hand, plan, seed, o);
         }),
         py::arg("scenario"), py::arg("hand"), py::arg("plan"), py::arg("seed"), py::arg("log") = true,
-        py::arg("time_stages") = false, py::keep_alive<1, 2>(), py::keep_alive<1, 3>(), py::keep_alive<1, 4>(),
+        py::arg("time_stages") = false, py::arg("skip_hold_vision") = false, py::arg("skip_unread_vision") = false,
+        py::keep_alive<1, 2>(), py::keep_alive<1, 3>(), py::keep_alive<1, 4>(),
         "Trial `seed` of `scenario` with its hand and plan (ndacatch.catching.scenario_hand / scenario_plan), "
-        "before its first tick.");
+        "before its first tick. The cameras run on every tick; skip_hold_vision stops them for the built-in "
+        "controller's hold (from the ball's planned arrival on), skip_unread_vision wherever that controller "
+        "reads no frame (run_trial's cameras). Skipped ticks see nothing: found 0, images as last rendered.");
   def_trial_stepping(c);
   def_trial_sensing(c);
 

@@ -1809,9 +1809,9 @@ class Trial:
     """
     One catching trial stepped a tick at a time (what run_trial runs to the end); the scenario, hand and plan are kept alive by it. See ndacatch.envs for the Gymnasium environment.
     """
-    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False) -> None:
+    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan, seed: typing.SupportsInt | typing.SupportsIndex, log: bool = True, time_stages: bool = False, skip_hold_vision: bool = False, skip_unread_vision: bool = False) -> None:
         """
-        Trial `seed` of `scenario` with its hand and plan (ndacatch.catching.scenario_hand / scenario_plan), before its first tick.
+        Trial `seed` of `scenario` with its hand and plan (ndacatch.catching.scenario_hand / scenario_plan), before its first tick. The cameras run on every tick; skip_hold_vision stops them for the built-in controller's hold (from the ball's planned arrival on), skip_unread_vision wherever that controller reads no frame (run_trial's cameras). Skipped ticks see nothing: found 0, images as last rendered.
         """
     def begin_tick(self) -> None:
         """
@@ -1901,9 +1901,11 @@ class TrialBatch:
     """
     N trials of one scenario stepped together by a pool of C++ threads (see ndacatch/trial/trial_batch.hpp); the scenario, hand and plan are kept alive by it.
     """
-    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan, size: typing.SupportsInt | typing.SupportsIndex, threads: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, scenario: Scenario, hand: Hand, plan: _CatchPlan, size: typing.SupportsInt | typing.SupportsIndex, threads: typing.SupportsInt | typing.SupportsIndex, skip_hold_vision: bool = False, skip_unread_vision: bool = False) -> None:
         """
-        `size` trials, none started, stepped by `threads` threads in all (the caller's among them).
+        `size` trials, none started, stepped by `threads` threads in all (the caller's among them). The
+        cameras run on every tick, but not in the built-in controller's hold with skip_hold_vision, nor
+        where it reads no frame with skip_unread_vision (run_trial's cameras; see Trial).
         """
     def result(self, i: typing.SupportsInt | typing.SupportsIndex) -> TrialResult:
         """

@@ -84,6 +84,54 @@ def test_reset_seed_is_the_throw_of_run_trial():
     np.testing.assert_array_equal(obs_a, obs_b)
 
 
+def run_with_phases(env, policy, seed):
+    """(observations, phases) of an episode: phases[k] is the built-in controller's phase when
+    observation k was sensed (the cameras stop from its hold, 3, on)."""
+    obs, _ = env.reset(seed=seed)
+    observations, phases = [obs], [env.trial.phase]
+    while True:
+        obs, _, terminated, _, _ = env.step(policy(obs))
+        if terminated:
+            return np.array(observations), np.array(phases)
+        observations.append(obs)
+        phases.append(env.trial.phase)
+
+
+@pytest.mark.parametrize("mode", ["paper", "predictive"])
+def test_the_cameras_stop_for_the_hold_and_nothing_else_changes(mode):
+    always, until_hold = CatchEnv(mode=mode, vision="always"), CatchEnv(mode=mode)
+    mid = (always.action_space.low + always.action_space.high) / 2
+    policies = [(ScriptedCatcher(always), ScriptedCatcher(until_hold)), (lambda o: mid, lambda o: mid)]
+    seen_in_hold = []  # ticks of the hold where the cameras left on saw the ball
+    for seed, (policy_a, policy_b) in zip((2, 3), policies):
+        ref, _ = run_with_phases(always, policy_a, seed)
+        obs, phases = run_with_phases(until_hold, policy_b, seed)
+        hold = phases == 3
+        assert hold.sum() > 50, f"seed {seed}"  # every episode here reaches the hold
+        np.testing.assert_array_equal(obs[~hold], ref[~hold])
+        np.testing.assert_array_equal(obs[:, K:], ref[:, K:])  # the same joint trajectory throughout
+        np.testing.assert_array_equal(obs[hold, 1:K], 0.0)  # no ball seen, no prediction
+        seen_in_hold.append(ref[hold, 1].sum())
+    assert sum(seen_in_hold) > 100  # the cameras left on see the ball in the hold: the choice is a real one
+    with pytest.raises(ValueError, match="vision must be"):
+        CatchEnv(vision="sometimes")
+    with pytest.raises(ValueError, match="needs vision='always'"):
+        CatchEnv(observation="image", vision="until_hold")
+
+
+def test_controller_vision_is_what_run_trials_controller_sees():
+    env, always = CatchEnv(vision="controller"), CatchEnv(vision="always")
+    for seed in (0, 1):
+        ref, _, _ = run_episode(always, ScriptedCatcher(always), seed)
+        observations, info, _ = run_episode(env, ScriptedCatcher(env), seed)
+        r = nc.run_trial(env.task.scenario, seed, log=False)
+        assert info["outcome"] == r.outcome.name
+        seen = observations[:, 0] <= r.t_line2 + 0.5e-3  # paper mode: the controller reads nothing after line 2
+        np.testing.assert_array_equal(observations[seen], ref[seen])
+        np.testing.assert_array_equal(observations[~seen, 1:K], 0.0)
+        assert (~seen).sum() > 100
+
+
 def test_image_observations_are_the_cameras_and_the_joints():
     env = CatchEnv(mode="predictive", observation="image")
     state = CatchEnv(mode="predictive")
@@ -194,6 +242,8 @@ def test_vector_env_bad_input_is_a_clear_error():
         CatchVectorEnv(0)
     with pytest.raises(ValueError, match="threads"):
         CatchVectorEnv(2, threads=0)
+    with pytest.raises(ValueError, match="vision must be"):
+        CatchVectorEnv(2, vision="image")
     vec = CatchVectorEnv(2, threads=1)
     with pytest.raises(RuntimeError, match="before reset"):
         vec.step(vec.action_space.sample())

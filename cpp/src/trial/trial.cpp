@@ -219,12 +219,14 @@ BallMeasurement track(TrialState& s, Eye& e, const PixelRect& window, bool timin
 }
 
 // The true state, then what the cameras see of it (render, then track). The
-// cameras run only while the controller reads them (TrialOptions); a
-// dropped frame is drawn either way, so the count is the camera's.
+// cameras run only while the controller reads them, or until its hold
+// (TrialOptions); a dropped frame is drawn either way, so the count is the
+// camera's.
 void sense(TrialState& s, const TrialOptions& opt, StageTimes& times) {
   const bool timing = opt.time_stages;
   double render_us = 0, track_us = 0;
-  s.seeing = !opt.skip_unread_vision || s.controller.reads_observations();
+  const bool holding = s.controller.phase() == Phase::Holding;
+  s.seeing = (!opt.skip_unread_vision || s.controller.reads_observations()) && !(opt.skip_hold_vision && holding);
   timed_add(timing, render_us, [&] {
     read_truth(s);
     if (s.seeing) update_scene(s);

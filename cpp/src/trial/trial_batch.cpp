@@ -25,9 +25,18 @@ void check_rows(const char* name, Eigen::Index rows, Eigen::Index cols, Eigen::I
 
 }  // namespace
 
-TrialBatch::TrialBatch(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, int size, int threads)
-    : scenario_(sc), hand_(hand), plan_(plan), trials_(checked_size(size)), pool_(threads) {
+TrialBatch::TrialBatch(const Scenario& sc, const HandModel& hand, const CatchPlan& plan, int size, int threads,
+                       const TrialOptions& options)
+    : scenario_(sc), hand_(hand), plan_(plan), options_(options), trials_(checked_size(size)), pool_(threads) {
   validate(sc);
+  options_.log = false;
+}
+
+TrialOptions TrialBatch::policy_options() {
+  TrialOptions o;
+  o.log = false;
+  o.skip_unread_vision = false;  // a policy sees the ball on every tick, whatever the built-in controller reads
+  return o;
 }
 
 int TrialBatch::observation_size() const { return ndacatch::observation_size(hand_.n_joints(), hand_.n_arm_joints()); }
@@ -57,18 +66,14 @@ void TrialBatch::step_one(int i, const Eigen::Ref<const RowMatrixXd>& actions, b
   std::unique_ptr<Trial>& trial = trials_[i];
   bool running = true;
   if (restart) {
-    TrialOptions options;
-    options.log = false;
-    options.skip_unread_vision = false;  // a policy sees the ball on every tick, whatever the built-in controller reads
-    trial = std::make_unique<Trial>(scenario_, hand_, plan_, seed, options);
+    trial = std::make_unique<Trial>(scenario_, hand_, plan_, seed, options_);
   } else {
     const int n = hand_.n_joints();
     running = trial->end_tick(actions.row(i).head(n).transpose(), actions.row(i).tail(hand_.n_arm_joints()).transpose());
   }
   if (running) trial->begin_tick();
-  Eigen::VectorXd obs(observations.cols());
-  write_observation(trial->observation(), trial->world(), obs);
-  observations.row(i) = obs.transpose();
+  auto row = observations.row(i).transpose();  // contiguous: written in place
+  write_observation(trial->observation(), trial->world(), row);
   outcomes(i) = running ? -1 : static_cast<int>(trial->result().outcome);
 }
 

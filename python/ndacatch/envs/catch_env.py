@@ -15,7 +15,7 @@ import numpy as np
 from gymnasium import spaces
 
 from ndacatch import _core
-from ndacatch.envs.catch_task import OBSERVATIONS, CatchTask
+from ndacatch.envs.catch_task import OBSERVATIONS, CatchTask, vision_flags
 
 
 class CatchEnv(gymnasium.Env):
@@ -25,18 +25,22 @@ class CatchEnv(gymnasium.Env):
     float64 vector (catch_task's docstring); 'image': {'image': (cameras, height, width) uint8,
     'joints': q, qd (and arm_q, arm_qd)}. mode: 'paper', 'predictive' or 'arm' (None: the
     scenario's). outcome_rewards overrides the reward table. render_mode 'rgb_array' renders
-    the first camera's image.
+    the first camera's image. vision: when the cameras run (catch_task.VISIONS; None: 'always'
+    with images, else 'until_hold': no ball is seen from the built-in controller's hold on).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1000}
 
     def __init__(self, scenario=None, mode=None, observation: str = "state", outcome_rewards=None,
-                 render_mode: str | None = None):
+                 render_mode: str | None = None, vision: str | None = None):
         """Build the task's spaces; the first trial starts at reset()."""
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation must be one of {OBSERVATIONS}, got {observation!r}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        if observation == "image" and vision not in (None, "always"):
+            raise ValueError(f"observation='image' needs vision='always' (an image on every tick), got {vision!r}")
+        self._vision = vision_flags(vision, images=observation == "image" or render_mode is not None)
         self.task = CatchTask(scenario, mode, outcome_rewards)
         self.observation_kind = observation
         self.render_mode = render_mode
@@ -74,7 +78,9 @@ class CatchEnv(gymnasium.Env):
         super().reset(seed=None if seed is None else int(seed))
         self._seed = int(seed) if seed is not None else int(self.np_random.integers(0, 2**63))
         t = self.task
-        self._trial = _core.Trial(t.scenario, t.hand, t.plan, self._seed, log=False)
+        skip_hold, skip_unread = self._vision
+        self._trial = _core.Trial(t.scenario, t.hand, t.plan, self._seed, log=False, skip_hold_vision=skip_hold,
+                                  skip_unread_vision=skip_unread)
         self._trial.begin_tick()
         self._ended = False
         return self._observe(), {"seed": self._seed}

@@ -24,6 +24,20 @@ from ndacatch.catching.trial import OUTCOMES
 DEFAULT_REWARDS = {"caught": 1.0, "bounced_off": -0.5, "dropped": -0.5, "slipped": -0.5, "missed": -1.0,
                    "late": -1.0, "lost_track": -1.0, "out_of_reach": -1.0}
 OBSERVATIONS = ("state", "image")
+# When the cameras run, as (skip_hold_vision, skip_unread_vision) of _core.Trial: on every tick; on
+# every tick until the built-in controller's hold (the ball's planned arrival); only where that
+# controller reads them (run_trial's cameras: paper mode not after line 2, the predictive modes not
+# once the closing starts). Ticks without cameras observe no ball (found 0).
+VISIONS = {"always": (False, False), "until_hold": (True, False), "controller": (True, True)}
+
+
+def vision_flags(vision: str, images: bool) -> tuple[bool, bool]:
+    """(skip_hold_vision, skip_unread_vision) of a vision setting; None: 'always' with images, else 'until_hold'."""
+    if vision is None:
+        vision = "always" if images else "until_hold"
+    if vision not in VISIONS:
+        raise ValueError(f"vision must be None or one of {tuple(VISIONS)}, got {vision!r}")
+    return VISIONS[vision]
 
 
 class CatchTask:

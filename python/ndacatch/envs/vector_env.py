@@ -19,13 +19,13 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from ndacatch import _core
-from ndacatch.envs.catch_task import CatchTask
+from ndacatch.envs.catch_task import CatchTask, vision_flags
 
 _OUTCOME_NAMES = np.array([o.name for o in _core.Outcome], dtype=object)
 
 
 class CatchVectorEnv(VectorEnv):
-    """num_envs trials of a scenario (see CatchEnv for scenario, mode, outcome_rewards), state observations.
+    """num_envs trials of a scenario (see CatchEnv for scenario, mode, outcome_rewards, vision), state observations.
 
     threads: C++ threads stepping them (None: the machine's cores, at most num_envs).
     """
@@ -33,7 +33,7 @@ class CatchVectorEnv(VectorEnv):
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, num_envs: int, scenario=None, mode=None, outcome_rewards=None, threads: int | None = None,
-                 **kwargs):
+                 vision: str | None = None, **kwargs):
         """Build the batch; the first trials start at reset()."""
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
@@ -44,6 +44,7 @@ class CatchVectorEnv(VectorEnv):
         threads = min(os.cpu_count() or 1, num_envs) if threads is None else threads
         if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
             raise ValueError(f"threads must be a positive integer or None, got {threads!r}")
+        skip_hold, skip_unread = vision_flags(vision, images=False)
         self.task = CatchTask(scenario, mode, outcome_rewards)
         self.observation_kind = "state"
         self.num_envs = int(num_envs)
@@ -52,7 +53,8 @@ class CatchVectorEnv(VectorEnv):
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         t = self.task
-        self._batch = _core.TrialBatch(t.scenario, t.hand, t.plan, self.num_envs, int(threads))
+        self._batch = _core.TrialBatch(t.scenario, t.hand, t.plan, self.num_envs, int(threads),
+                                       skip_hold_vision=skip_hold, skip_unread_vision=skip_unread)
         self._obs = np.zeros((self.num_envs, self._batch.observation_size))
         self._outcomes = np.full(self.num_envs, -1, dtype=np.int32)
         self._seeds = np.zeros(self.num_envs, dtype=np.uint64)

@@ -22,8 +22,13 @@ using VectorXu64 = Eigen::Matrix<std::uint64_t, Eigen::Dynamic, 1>;
 class TrialBatch {
  public:
   // `size` trials, none started; `threads` in all (the calling thread among
-  // them). The scenario, hand and plan must outlive the batch (as for Trial).
-  TrialBatch(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan, int size, int threads);
+  // them), each trial run with `options` (its logs are never kept). The
+  // scenario, hand and plan must outlive the batch (as for Trial).
+  TrialBatch(const Scenario& scenario, const HandModel& hand, const CatchPlan& plan, int size, int threads,
+             const TrialOptions& options = policy_options());
+
+  // What a policy needs: no logs, and the cameras on every tick.
+  static TrialOptions policy_options();
 
   int size() const { return static_cast<int>(trials_.size()); }
   int threads() const { return pool_.threads(); }
@@ -52,6 +57,7 @@ class TrialBatch {
   const Scenario& scenario_;
   const HandModel& hand_;
   const CatchPlan& plan_;
+  TrialOptions options_;
   std::vector<std::unique_ptr<Trial>> trials_;
   WorkerPool pool_;
 };
