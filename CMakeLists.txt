@@ -62,6 +62,9 @@ target_link_libraries(ndacatch_bench_quality PRIVATE ndacatch_grasp)
 add_executable(ndacatch_bench_vision bench/bench_vision.cpp)
 target_link_libraries(ndacatch_bench_vision PRIVATE ndacatch_vision)
 
+add_executable(ndacatch_bench_pool bench/bench_pool.cpp)
+target_link_libraries(ndacatch_bench_pool PRIVATE ndacatch_util)
+
 # --- Python module --------------------------------------------------------------
 if(NDACATCH_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)

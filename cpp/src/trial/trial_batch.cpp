@@ -58,7 +58,17 @@ void TrialBatch::step(const Eigen::Ref<const RowMatrixXd>& actions, const Eigen:
       throw std::invalid_argument("trial " + std::to_string(i) + " is not running: restart it");
     if (!actions.row(i).allFinite()) throw std::invalid_argument("actions row " + std::to_string(i) + " is not finite");
   }
-  pool_.run(n, [&](int i) { step_one(i, actions, restart(i), seeds(i), observations, outcomes); });
+  // Restarts first: a trial's first tick (a new world, the cameras' first
+  // whole frames) costs ~20 ordinary ones, and the pool's threads wait for
+  // the last task of a step.
+  order_.clear();
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < n; ++i)
+      if (restart(i) == (pass == 0)) order_.push_back(i);
+  pool_.run(n, [&](int k) {
+    const int i = order_[k];
+    step_one(i, actions, restart(i), seeds(i), observations, outcomes);
+  });
 }
 
 void TrialBatch::step_one(int i, const Eigen::Ref<const RowMatrixXd>& actions, bool restart, std::uint64_t seed,

@@ -1,10 +1,30 @@
 #include "ndacatch/util/worker_pool.hpp"
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace ndacatch {
+
+namespace {
+
+// Polls `done` for up to `us` microseconds, yielding the core between polls;
+// whether it became true. The mutex-guarded wait that follows is the real one.
+template <class F>
+bool spin_until(F&& done, double us) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!done()) {
+    if (std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() > us) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+// Long enough to bridge the caller's work between two runs (a vector env's Python, ~30 us).
+constexpr double kSpinUs = 100.0;
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   if (threads < 1) throw std::invalid_argument("threads must be >= 1, got " + std::to_string(threads));
@@ -33,6 +53,7 @@ void WorkerPool::run(int n, const std::function<void(int)>& task) {
   }
   wake_.notify_all();
   drain();
+  spin_until([this] { return busy_ == 0; }, kSpinUs);
   std::unique_lock<std::mutex> lock(mutex_);
   finished_.wait(lock, [this] { return busy_ == 0; });
   task_ = nullptr;
@@ -42,6 +63,7 @@ void WorkerPool::run(int n, const std::function<void(int)>& task) {
 void WorkerPool::serve() {
   long seen = 0;
   for (;;) {
+    spin_until([&] { return stop_ || generation_ != seen; }, kSpinUs);
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });

@@ -101,6 +101,6 @@ class CatchTask:
         a = np.asarray(action, dtype=np.float64)
         if a.shape != self.action_space.shape:
             raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():  # the method, not np.all: 1 us less a step
             raise ValueError("action must be finite")
         return a[: self.n_joints], a[self.n_joints:]

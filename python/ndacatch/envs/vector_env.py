@@ -101,7 +101,7 @@ class CatchVectorEnv(VectorEnv):
         restart = self._ended.copy()
         self._seeds[restart] += np.uint64(self.num_envs)
         a[restart] = 0.0  # ignored; keeps a NaN there from being an error
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():  # the method, not np.all: 1 us less a step
             raise ValueError("actions must be finite")
         self._batch.step(a, restart, self._seeds, self._obs, self._outcomes)
         terminated = self._outcomes >= 0

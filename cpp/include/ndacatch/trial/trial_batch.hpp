@@ -59,6 +59,7 @@ class TrialBatch {
   const CatchPlan& plan_;
   TrialOptions options_;
   std::vector<std::unique_ptr<Trial>> trials_;
+  std::vector<int> order_;  // the rows in the order a step hands them out
   WorkerPool pool_;
 };
 

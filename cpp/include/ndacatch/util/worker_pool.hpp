@@ -2,7 +2,9 @@
 // calls task(0) ... task(n - 1) on the pool and the calling thread, each index
 // once, and returns when all are done. For batches of independent work (the
 // trials of a TrialBatch) stepped many times a second: the threads are started
-// once and wait between runs.
+// once and wait between runs, spinning for a moment before they sleep (a
+// sleeping thread takes tens of microseconds to wake, and runs come ~1 ms
+// apart).
 #pragma once
 
 #include <atomic>
@@ -38,9 +40,9 @@ class WorkerPool {
   const std::function<void(int)>* task_ = nullptr;
   int n_ = 0;
   std::atomic<int> next_{0};
-  int busy_ = 0;          // helpers still draining this run
-  long generation_ = 0;   // one per run
-  bool stop_ = false;
+  std::atomic<int> busy_{0};         // helpers still draining this run
+  std::atomic<long> generation_{0};  // one per run
+  std::atomic<bool> stop_{false};
   std::exception_ptr error_;
 };
 
