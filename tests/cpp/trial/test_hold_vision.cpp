@@ -83,6 +83,6 @@ TEST(HoldVision, PredictiveModeOnlyTheHoldIsUnseenAndNothingElseChanges) {
 
 TEST(HoldVision, APolicysOwnTargetsRunTheSameTrial) {
   const Eigen::MatrixX2d L = nda().joint_limits();
-  const Eigen::VectorXd mid = (L.col(0) + L.col(1)) / 2;  // not the plan's: the fingers meet and chatter
+  const Eigen::VectorXd mid = (L.col(0) + L.col(1)) / 2;  // not the plan's: a joint chatters, the hand never rests
   for (std::uint64_t seed : {3, 4}) check(paper(), paper_plan(), seed, &mid);
 }
