@@ -75,17 +75,18 @@ struct TrialResult {
 struct TrialOptions {
   bool log = true;          // keep the 1 kHz logs
   bool time_stages = false;  // measure each stage per tick
+  // Render and track nothing in the controller's hold (from the ball's
+  // planned arrival on), whatever skip_unread_vision (below) says: for
+  // policies that see the ball until it reaches the hand (the controller
+  // reads no frame of the hold either, so its outcome and events do not
+  // change).
+  bool skip_hold_vision = false;
   // Render and track only while the controller reads the cameras: once it
   // ignores them for good (paper mode after line 2, the predictive modes once
   // the closing starts, and the hold) the cameras are not simulated, the log's
   // ball_measured is NaN and its confidence 0. Off: every tick is seen (the
   // same outcome and events: the controller reads none of it).
   bool skip_unread_vision = true;
-  // Render and track nothing in the controller's hold (from the ball's
-  // planned arrival on), whatever skip_unread_vision says: for policies that
-  // see the ball until it reaches the hand (the controller reads no frame of
-  // the hold either, so its outcome and events do not change).
-  bool skip_hold_vision = false;
   // Render only the tracker's window while it tracks, and the whole frame
   // only when it must search it: the same measurements as whole frames.
   bool window_render = true;
