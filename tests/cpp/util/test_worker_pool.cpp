@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -17,6 +18,16 @@ TEST(WorkerPool, RunsEveryIndexOnceOverManyRuns) {
     std::vector<std::atomic<int>> hits(n);
     pool.run(n, [&](int i) { hits[i].fetch_add(1); });
     for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "run " << run << " index " << i;
+  }
+}
+
+TEST(WorkerPool, RunsAfterItsThreadsWentToSleep) {
+  WorkerPool pool(2);
+  for (int run = 0; run < 5; ++run) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));  // past the spin: the helper sleeps
+    std::vector<std::atomic<int>> hits(8);
+    pool.run(8, [&](int i) { hits[i].fetch_add(1); });
+    for (int i = 0; i < 8; ++i) ASSERT_EQ(hits[i].load(), 1) << "run " << run << " index " << i;
   }
 }
 
