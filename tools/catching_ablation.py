@@ -42,6 +42,7 @@ def rows() -> dict[str, tuple[str, dict]]:
     out.update({f"+ {name}": ("paper.toml", {**NO_LEVER, **keys}) for name, keys in LEVERS.items()})
     out["all levers"] = ("paper.toml", ALL)
     out["realistic default as shipped (arm: impedance 15 Hz, zeta 2)"] = ("paper.toml", {})
+    out["as shipped, judged after a 1 s hold"] = ("paper.toml", {"control.hold_time": 1.0, "duration": 1.8})
     out["fast tier (no lever)"] = ("fast.toml", NO_LEVER)
     out["fast tier, all levers"] = ("fast.toml", ALL)
     out["fast tier as shipped"] = ("fast.toml", {})
