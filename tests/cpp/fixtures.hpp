@@ -11,6 +11,7 @@
 #include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/parsers/urdf.hpp"
 #include "ndacatch/planning/catch_planner.hpp"
+#include "ndacatch/sim/world.hpp"
 
 namespace ndacatch::test {
 
@@ -53,6 +54,14 @@ inline const Scenario& ideal() {
 inline const CatchPlan& ideal_plan() {
   static const CatchPlan plan = plan_catch_grasps(nda(), planner_options(ideal()));
   return plan;
+}
+
+// A world whose ball flies far from the hand and the table: the hand alone, in effect.
+inline WorldOptions far_ball_world() {
+  WorldOptions o;
+  o.release.position = Eigen::Vector3d(1.0, -0.2, 0.5);
+  o.release.velocity = Eigen::Vector3d(-0.5, 0.0, 1.0);
+  return o;
 }
 
 // The what() of the std::invalid_argument that f throws, or "no error".

@@ -20,9 +20,7 @@ const HandModel& arm_hand() {
 }
 
 WorldOptions stage(bool realistic) {
-  WorldOptions o;
-  o.release.position = Eigen::Vector3d(1.0, -0.2, 0.5);
-  o.release.velocity = Eigen::Vector3d(-0.5, 0.0, 1.0);
+  WorldOptions o = test::far_ball_world();
   if (realistic) {
     o.motor = test::realistic_motors();
     o.arm = test::realistic_arm();

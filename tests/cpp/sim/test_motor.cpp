@@ -19,9 +19,7 @@ using ndacatch::test::nda;
 namespace {
 // A world whose ball is far away (the default), with or without the motors.
 WorldOptions hand_only(bool motors) {
-  WorldOptions o;
-  o.release.position = Eigen::Vector3d(1.0, -0.2, 0.5);
-  o.release.velocity = Eigen::Vector3d(-0.5, 0.0, 1.0);
+  WorldOptions o = test::far_ball_world();
   if (motors) o.motor = test::realistic_motors();
   return o;
 }

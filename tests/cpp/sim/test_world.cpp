@@ -13,13 +13,7 @@ using namespace ndacatch;
 using ndacatch::test::nda;
 
 namespace {
-// A world whose ball flies far from the hand and the table.
-WorldOptions open_air() {
-  WorldOptions o;
-  o.release.position = Eigen::Vector3d(1.0, -0.2, 0.5);
-  o.release.velocity = Eigen::Vector3d(-0.5, 0.0, 1.0);
-  return o;
-}
+WorldOptions open_air() { return test::far_ball_world(); }
 }  // namespace
 
 TEST(World, FreeFlightFollowsTheBallisticPath) {

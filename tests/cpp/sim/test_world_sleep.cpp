@@ -13,9 +13,7 @@ using ndacatch::test::nda;
 
 namespace {
 WorldOptions far_ball(bool sleep) {
-  WorldOptions o;
-  o.release.position = Eigen::Vector3d(1.0, -0.2, 0.5);
-  o.release.velocity = Eigen::Vector3d(-0.5, 0.0, 1.0);
+  WorldOptions o = test::far_ball_world();
   o.sleep_settled_hand = sleep;
   return o;
 }
