@@ -25,7 +25,8 @@ from ndacatch import campaign  # noqa: E402
 from ndacatch.catching.scenario import SCENARIO_DIR  # noqa: E402
 
 # Each lever: the [control] keys that switch it on (ControlSettings, control_settings.hpp).
-NO_LEVER = {"control.catch_bandwidth_hz": 0.0}  # the shipped files switch the arm's impedance on
+# The shipped files switch the arm's soft catch (impedance and squeeze) on.
+NO_LEVER = {"control.catch_bandwidth_hz": 0.0, "control.catch_squeeze_deg": 0.0}
 LEVERS = {
     "re-planning while closing": {"control.replan_while_closing": True},
     "closing by the arrival's spread (1 sigma)": {"control.close_sigma": 1.0},
@@ -41,11 +42,16 @@ def rows() -> dict[str, tuple[str, dict]]:
     out = {"realistic default (no lever)": ("paper.toml", NO_LEVER)}
     out.update({f"+ {name}": ("paper.toml", {**NO_LEVER, **keys}) for name, keys in LEVERS.items()})
     out["all levers"] = ("paper.toml", ALL)
-    out["realistic default as shipped (arm: impedance 15 Hz, zeta 2)"] = ("paper.toml", {})
-    out["as shipped, judged after a 1 s hold"] = ("paper.toml", {"control.hold_time": 1.0, "duration": 1.8})
+    out["realistic default as shipped (arm: impedance 15 Hz, zeta 2, squeeze 6 deg)"] = ("paper.toml", {})
+    out["as shipped, with the squeeze of 10 deg (before catch_squeeze_deg)"] = ("paper.toml",
+                                                                                {"control.catch_squeeze_deg": 0.0})
+    hold_1s = {"control.hold_time": 1.0, "duration": 1.8}
+    out["as shipped, judged after a 1 s hold"] = ("paper.toml", hold_1s)
+    out["as shipped, judged after a 1 s hold, squeeze 10 deg"] = ("paper.toml", {**hold_1s, "control.catch_squeeze_deg": 0.0})
     out["fast tier (no lever)"] = ("fast.toml", NO_LEVER)
     out["fast tier, all levers"] = ("fast.toml", ALL)
     out["fast tier as shipped"] = ("fast.toml", {})
+    out["fast tier, squeeze 6 deg"] = ("fast.toml", {"control.catch_squeeze_deg": 6.0})
     return out
 
 

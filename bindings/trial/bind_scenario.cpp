@@ -60,10 +60,11 @@ void def_setting_dicts(py::class_<Scenario>& c) {
     d["catch_bandwidth_hz"] = s.control.catch_bandwidth_hz;
     d["catch_damping_ratio"] = s.control.catch_damping_ratio;
     d["catch_impedance_delay"] = s.control.catch_impedance_delay;
+    d["catch_squeeze_deg"] = s.control.catch_squeeze_deg;
     d["catch_impedance_in_predictive"] = s.control.catch_impedance_in_predictive;
     return d;
   }, "The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, "
-     "catch_bandwidth_hz, catch_damping_ratio and catch_impedance_delay: docs/catching.md).");
+     "catch_bandwidth_hz, catch_damping_ratio, catch_impedance_delay and catch_squeeze_deg: docs/catching.md).");
   c.def_property_readonly("perturbations", [](const Scenario& s) {
     const Perturbations& P = s.perturbations;
     py::dict d;

@@ -1461,7 +1461,7 @@ class Scenario:
     @property
     def control(self) -> dict:
         """
-        The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, catch_bandwidth_hz, catch_damping_ratio and catch_impedance_delay: docs/catching.md).
+        The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, catch_bandwidth_hz, catch_damping_ratio, catch_impedance_delay and catch_squeeze_deg: docs/catching.md).
         """
     @property
     def duration(self) -> float:

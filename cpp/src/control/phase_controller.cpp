@@ -109,11 +109,13 @@ int PhaseController::chosen_candidate(const Eigen::Vector2d& yz, const Eigen::Ve
   return best;
 }
 
+// Paper mode stays the seed's strategy: the levers are the predictive modes'.
+bool PhaseController::soft_catch() const {
+  return (with_arm() || (predictive() && s_.catch_impedance_in_predictive)) && s_.catch_bandwidth_hz > 0;
+}
+
 std::pair<double, double> PhaseController::finger_impedance() const {
-  // Paper mode stays the seed's strategy: the levers are the predictive modes'.
-  const bool here = with_arm() || (predictive() && s_.catch_impedance_in_predictive);
-  if (!here || !(s_.catch_bandwidth_hz > 0) || !(t_ >= events_.t_close + s_.catch_impedance_delay))
-    return {0.0, 0.0};
+  if (!soft_catch() || !(t_ >= events_.t_close + s_.catch_impedance_delay)) return {0.0, 0.0};
   return {s_.catch_bandwidth_hz, s_.catch_damping_ratio};
 }
 
@@ -237,7 +239,9 @@ const Eigen::VectorXd& PhaseController::update(const BallObservation& m) {
       }
       if (m.t >= events_.t_arrival + s_.squeeze_delay) {
         events_.t_squeeze = m.t;
-        targets_ = opened(plan_.candidates[events_.candidate].q_goal, -s_.squeeze_deg * kDeg);
+        const bool gentle = soft_catch() && s_.catch_squeeze_deg > 0;
+        targets_ = opened(plan_.candidates[events_.candidate].q_goal,
+                          -(gentle ? s_.catch_squeeze_deg : s_.squeeze_deg) * kDeg);
         phase_ = Phase::Holding;
       }
       break;

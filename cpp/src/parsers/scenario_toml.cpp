@@ -249,6 +249,7 @@ void read_control(Reader& r, Scenario& s) {
   ctl.number("catch_bandwidth_hz", s.control.catch_bandwidth_hz);
   ctl.number("catch_damping_ratio", s.control.catch_damping_ratio);
   ctl.number("catch_impedance_delay", s.control.catch_impedance_delay);
+  ctl.number("catch_squeeze_deg", s.control.catch_squeeze_deg);
   ctl.flag("catch_impedance_in_predictive", s.control.catch_impedance_in_predictive);
   ctl.finish();
 }

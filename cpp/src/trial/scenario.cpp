@@ -61,6 +61,8 @@ void validate(const Scenario& s) {
     fail("control.catch_damping_ratio", "must be in (0, 20]");
   if (!(c.catch_impedance_delay >= 0 && c.catch_impedance_delay <= 1))
     fail("control.catch_impedance_delay", "must be in [0, 1] s");
+  if (!(c.catch_squeeze_deg >= 0 && c.catch_squeeze_deg <= 45))
+    fail("control.catch_squeeze_deg", "must be in [0, 45] deg (0: squeeze_deg)");
   // The TOML key of the servo bandwidth is the controller's; its limit is the world's.
   const double bandwidth = s.world.servo.bandwidth_hz, max_bandwidth = max_servo_bandwidth_hz(s.world.dt);
   if (!(bandwidth > 0 && bandwidth <= max_bandwidth))

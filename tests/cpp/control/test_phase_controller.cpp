@@ -170,3 +170,30 @@ TEST(PhaseController, FingerImpedanceCanWaitAfterTheClosing) {
   c.update(predicted(t_close + 0.0105, 0.1, 0.215, {0, 0}));
   EXPECT_EQ(c.finger_impedance().first, 15.0);
 }
+
+// catch_squeeze_deg: where the soft catch applies, joints 2 and 3 squeeze by
+// its angle past theta_goal; elsewhere by squeeze_deg.
+TEST(PhaseController, TheSoftCatchSqueezesByItsOwnAngle) {
+  for (const bool soft : {false, true}) {
+    ControlSettings s = paper().control;
+    s.catch_bandwidth_hz = 15.0;
+    s.squeeze_deg = 10.0;
+    s.catch_squeeze_deg = 6.0;
+    s.catch_impedance_in_predictive = soft;
+    PhaseController c = fly_to_line2(s, Eigen::Vector2d(0.0, 0.0));
+    for (double t = 0.181; c.phase() != Phase::Holding && t < 0.4; t += 1e-3)
+      c.update(predicted(t, 0.5 - 2 * t, 0.215, {0, 0}));
+    ASSERT_EQ(c.phase(), Phase::Holding);
+    const Eigen::VectorXd& goal = predictive_plan().candidates[c.events().candidate].q_goal;
+    const Eigen::MatrixX2d L = nda().joint_limits();
+    int checked = 0;
+    for (const auto& F : nda().fingers())
+      for (std::size_t k = 0; k < F.joints.size(); ++k) {
+        const int j = F.joints[k];
+        const double want = k == 0 ? goal(j) : std::min(goal(j) + (soft ? 6.0 : 10.0) * M_PI / 180, L(j, 1));
+        EXPECT_NEAR(c.targets()(j), want, 1e-12) << "joint " << j << (soft ? " (soft)" : "");
+        checked += k > 0 && want < L(j, 1);
+      }
+    EXPECT_GT(checked, 3);  // most squeezed joints are within their limits
+  }
+}

@@ -63,16 +63,18 @@ TEST(Scenario, BadFilesAreClearErrors) {
   EXPECT_NE(message("[control]\ngrasp_margin = 9").find("control.grasp_margin"), std::string::npos);
   EXPECT_NE(message("[control]\ncatch_bandwidth_hz = 1e4").find("control.catch_bandwidth_hz"), std::string::npos);
   EXPECT_NE(message("[control]\ncatch_damping_ratio = 0").find("control.catch_damping_ratio"), std::string::npos);
+  EXPECT_NE(message("[control]\ncatch_squeeze_deg = -1").find("control.catch_squeeze_deg"), std::string::npos);
   EXPECT_NE(message("[control]\nreplan_while_closing = 1").find("control.replan_while_closing: must be true or false"),
             std::string::npos);
   const Scenario levers = load_scenario_string(
       "[control]\nclose_sigma = 1.5\nreplan_while_closing = true\ngrasp_margin = 2\ncatch_bandwidth_hz = 20\n"
-      "catch_damping_ratio = 2");
+      "catch_damping_ratio = 2\ncatch_squeeze_deg = 6");
   EXPECT_EQ(levers.control.close_sigma, 1.5);
   EXPECT_TRUE(levers.control.replan_while_closing);
   EXPECT_EQ(levers.control.grasp_margin, 2.0);
   EXPECT_EQ(levers.control.catch_bandwidth_hz, 20.0);
   EXPECT_EQ(levers.control.catch_damping_ratio, 2.0);
+  EXPECT_EQ(levers.control.catch_squeeze_deg, 6.0);
 }
 
 TEST(Trial, IdealNominalThrowIsCaughtWithThePlannedGrasp) {

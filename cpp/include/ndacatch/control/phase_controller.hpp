@@ -102,6 +102,7 @@ class PhaseController {
  private:
   bool predictive() const { return predicts(mode_); }
   bool with_arm() const { return mode_ == Mode::Arm; }
+  bool soft_catch() const;  // the catch impedance (and catch_squeeze_deg) apply in this mode
   int nearest_candidate(double y, double z) const;  // paper mode: only the y_c row
   // Predictive: the nearest, or with a grasp margin the best sigma within the spread.
   int chosen_candidate(const Eigen::Vector2d& yz, const Eigen::Vector2d& sigma_yz) const;
