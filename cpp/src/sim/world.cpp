@@ -625,7 +625,7 @@ void World::step(int n) {
   if (n < 0) throw std::invalid_argument("step count must be >= 0");
   btMultiBody& mb = *bt_->hand;
   for (int s = 0; s < n; ++s) {
-    if (hand_asleep_ && !(settled(asleep_poses_))) set_hand_asleep(false);
+    if (hand_asleep_ && !settled(asleep_poses_)) set_hand_asleep(false);
     if (!hand_asleep_) {
       // The inertia about a joint changes several-fold as a finger curls;
       // gains from a stale value would make the explicit servo ring or diverge.
@@ -652,7 +652,6 @@ void World::step(int n) {
     ++steps_;
   }
 }
-
 
 // The references at rest on their targets (no move under way or asked for),
 // the joints still, and the ball far.
