@@ -596,7 +596,6 @@ void World::reset() {
   build();
   steps_ = 0;
   bounced_ = false;
-  hand_asleep_ = false;
   rest_steps_ = 0;
   hand_impedance_ = {};
   set_arm_state(options_.arm_q_initial);
@@ -623,26 +622,19 @@ bool at_rest(const JointReference& ref) {
 
 void World::step(int n) {
   if (n < 0) throw std::invalid_argument("step count must be >= 0");
-  btMultiBody& mb = *bt_->hand;
   for (int s = 0; s < n; ++s) {
-    if (hand_asleep_ && !settled(asleep_poses_)) set_hand_asleep(false);
-    if (!hand_asleep_) {
+    if (hand_asleep() && !settled(asleep_poses_)) set_hand_asleep(false);
+    if (!hand_asleep()) {
       // The inertia about a joint changes several-fold as a finger curls;
       // gains from a stale value would make the explicit servo ring or diverge.
       // One set of link poses serves both groups.
       const auto T = hand_.link_poses(q());
-      static const std::vector<double> none;
-      static InputShaper pass_through;
-      servo(mb, advance(reference_, pass_through, options_.dt), joint_link_, hand_.joints(), hand_, T, options_,
-            {hand_motors_, bt_->hand_motor_rows, none, nullptr, hand_gains()});
-      if (hand_.n_arm_joints() > 0)
-        servo(mb, advance(arm_reference_, arm_shaper_, options_.dt), arm_link_, hand_.arm_joints(), hand_, T,
-              options_, {arm_motors_, bt_->arm_motor_rows, arm_added_mass_, &arm_compliance_,
-                         {options_.servo.bandwidth_hz, options_.servo.damping_ratio}});
       rest_steps_ = options_.sleep_settled_hand && settled(T) ? rest_steps_ + 1 : 0;
-      if (rest_steps_ >= kRestSteps) {
+      if (rest_steps_ < kRestSteps) {
+        drive(T);
+      } else {  // no torque this step: Bullet would keep a sleeping body's for its wake-up
         asleep_poses_ = T;
-        set_hand_asleep(true);  // from the next step: this one's torques are applied
+        set_hand_asleep(true);
       }
     }
     bt_->ball->applyCentralForce(bt(aerodynamic_force(options_.air, options_.ball.radius, ball_velocity(), ball_spin())));
@@ -652,6 +644,21 @@ void World::step(int n) {
     ++steps_;
   }
 }
+
+// The servos of the hand's joints and of the arm's, for this step.
+void World::drive(const std::vector<Eigen::Isometry3d>& T) {
+  btMultiBody& mb = *bt_->hand;
+  static const std::vector<double> none;
+  static InputShaper pass_through;
+  servo(mb, advance(reference_, pass_through, options_.dt), joint_link_, hand_.joints(), hand_, T, options_,
+        {hand_motors_, bt_->hand_motor_rows, none, nullptr, hand_gains()});
+  if (hand_.n_arm_joints() > 0)
+    servo(mb, advance(arm_reference_, arm_shaper_, options_.dt), arm_link_, hand_.arm_joints(), hand_, T, options_,
+          {arm_motors_, bt_->arm_motor_rows, arm_added_mass_, &arm_compliance_,
+           {options_.servo.bandwidth_hz, options_.servo.damping_ratio}});
+}
+
+bool World::hand_asleep() const { return !bt_->hand->isAwake(); }
 
 // The references at rest on their targets (no move under way or asked for),
 // the joints still, and the ball far.
@@ -675,7 +682,6 @@ bool World::ball_far(const std::vector<Eigen::Isometry3d>& T) const {
 // can-sleep on and an infinite threshold its own motion check keeps it so.
 void World::set_hand_asleep(bool asleep) {
   btMultiBody& mb = *bt_->hand;
-  hand_asleep_ = asleep;
   rest_steps_ = 0;
   mb.setCanSleep(asleep);
   mb.setSleepThreshold(asleep ? std::numeric_limits<double>::infinity() : 0.0);
@@ -804,7 +810,7 @@ void place_joints(btMultiBody& mb, const std::vector<int>& links, const Eigen::V
 // starts at rest.
 void World::set_arm_state(const Eigen::VectorXd& q_a) {
   hand_.set_arm_q(q_a);  // checks size, NaN and limits
-  if (hand_asleep_) set_hand_asleep(false);
+  if (hand_asleep()) set_hand_asleep(false);
   rest_steps_ = 0;  // placed at rest is not settled under its loads
   Eigen::VectorXd load = q_a;
   const auto T = hand_.link_poses(q());
@@ -824,7 +830,7 @@ void World::set_arm_state(const Eigen::VectorXd& q_a) {
 
 void World::set_hand_state(const Eigen::VectorXd& q) {
   hand_.check_q(q, "q");
-  if (hand_asleep_) set_hand_asleep(false);
+  if (hand_asleep()) set_hand_asleep(false);
   rest_steps_ = 0;  // placed at rest is not settled under its loads
   place_joints(*bt_->hand, joint_link_, q);
   reference_.reset(q);

@@ -160,7 +160,7 @@ class World {
   void step(int n = 1);
   void reset();  // back to t = 0: the ball on its stand, the hand at q_initial
   double time() const { return steps_ * options_.dt; }
-  bool hand_asleep() const { return hand_asleep_; }  // WorldOptions::sleep_settled_hand
+  bool hand_asleep() const;  // WorldOptions::sleep_settled_hand
   long steps() const { return steps_; }
 
   void set_ball(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
@@ -213,6 +213,7 @@ class World {
   bool settled(const std::vector<Eigen::Isometry3d>& T) const;
   bool ball_far(const std::vector<Eigen::Isometry3d>& T) const;
   void set_hand_asleep(bool asleep);
+  void drive(const std::vector<Eigen::Isometry3d>& T);  // the servos, this step
   HandModel hand_;  // a copy: the world owns everything it steps
   WorldOptions options_;
   std::unique_ptr<Bullet> bt_;
@@ -227,7 +228,6 @@ class World {
   ServoGains hand_impedance_;  // bandwidth 0: the options' servo
   long steps_ = 0;
   bool bounced_ = false;  // the first table impact happened
-  bool hand_asleep_ = false;
   int rest_steps_ = 0;  // awake steps in a row the hand was settled
   std::vector<Eigen::Isometry3d> asleep_poses_;  // the links' poses the hand sleeps in
   double link_reach_ = 0;  // m: the farthest a link's colliders reach from its frame
