@@ -771,7 +771,7 @@ void World::set_joint_targets(const Eigen::VectorXd& q) { reference_.set_target(
 
 Eigen::VectorXd World::servo_stiffness() const {
   const auto T = hand_.link_poses(q());
-  const double w = 2.0 * M_PI * options_.servo.bandwidth_hz;
+  const double w = 2.0 * M_PI * hand_gains().bandwidth_hz;  // the impedance in force, if one is set
   Eigen::VectorXd k(hand_.n_joints());
   for (int j = 0; j < hand_.n_joints(); ++j)
     k(j) = inertia_beyond(hand_, T, hand_.joints()[j].link, hand_.joints()[j].prismatic) * w * w;

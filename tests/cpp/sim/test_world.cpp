@@ -298,3 +298,16 @@ TEST(World, HandImpedanceRejectsImpossibleGainsAndResets) {
   w.reset();
   EXPECT_EQ(w.hand_gains().bandwidth_hz, w.options().servo.bandwidth_hz);
 }
+
+TEST(World, ServoStiffnessIsTheImpedanceInForce) {
+  World w(nda(), open_air());
+  const Eigen::VectorXd own = w.servo_stiffness();
+  const double base = w.options().servo.bandwidth_hz;
+  w.set_hand_impedance(15.0, 2.0);
+  const Eigen::VectorXd soft = w.servo_stiffness();
+  ASSERT_GT(own.minCoeff(), 0.0);
+  for (Eigen::Index j = 0; j < own.size(); ++j)
+    EXPECT_NEAR(soft(j) / own(j), std::pow(15.0 / base, 2), 1e-12) << "joint " << j;
+  w.set_hand_impedance(0.0, 0.0);
+  EXPECT_EQ(w.servo_stiffness(), own);
+}

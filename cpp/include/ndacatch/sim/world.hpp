@@ -180,7 +180,9 @@ class World {
   void set_hand_impedance(double bandwidth_hz, double damping_ratio);
   ServoGains hand_gains() const;
   // Per hand joint, the position servo's stiffness at the present pose, I w^2
-  // (N m/rad): the torque a unit steady error asks for, before the drive's limits.
+  // with w the bandwidth in force (hand_gains(): set_hand_impedance's, else
+  // the servo's) (N m/rad): the torque a unit steady error asks for, before
+  // the drive's limits.
   Eigen::VectorXd servo_stiffness() const;
   // The arm carrying the hand (none for a hand alone): servoed like the fingers.
   Eigen::VectorXd arm_q() const;
