@@ -1,6 +1,8 @@
 // The manipulation phase after a catch (issue 17), run on the catching trial's
 // own World: the ball as Bullet holds it (it can slip, roll or drop), the
 // manipulation controller commanding the joints, and the measures of every task.
+// The controller is fed the true ball pose and Bullet's contacts (the hand has
+// no sensing of a held ball): its results are upper bounds (docs/manipulation.md).
 #pragma once
 
 #include <Eigen/Core>
