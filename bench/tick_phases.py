@@ -1,6 +1,6 @@
-"""Per-stage and per-phase cost of a tick, from Python, for builds whose `ndacatch-run` does not
-report them (the figures before issue 19): `run_trial(time_stages=True)` with the 1 kHz logs, the
-phase of each tick taken from the log. With logs the cameras run on every tick.
+"""Per-stage and per-phase cost of a tick, from Python: `run_trial(time_stages=True)` with the
+1 kHz logs, the phase of each tick taken from the log, so it works with any build of the package
+(also one whose `ndacatch-run` reports no phases). With logs the cameras run on every tick.
 
     .venv/bin/python bench/tick_phases.py MODE [TRIALS] [SEED]    # prints one JSON line
 """

@@ -43,8 +43,8 @@ def rows() -> dict[str, tuple[str, dict]]:
     out.update({f"+ {name}": ("paper.toml", {**NO_LEVER, **keys}) for name, keys in LEVERS.items()})
     out["all levers"] = ("paper.toml", ALL)
     out["realistic default as shipped (arm: impedance 15 Hz, zeta 2, squeeze 6 deg)"] = ("paper.toml", {})
-    out["as shipped, with the squeeze of 10 deg (before catch_squeeze_deg)"] = ("paper.toml",
-                                                                                {"control.catch_squeeze_deg": 0.0})
+    out["as shipped, with squeeze_deg's 10 deg (catch_squeeze_deg = 0)"] = ("paper.toml",
+                                                                            {"control.catch_squeeze_deg": 0.0})
     hold_1s = {"control.hold_time": 1.0, "duration": 1.8}
     out["as shipped, judged after a 1 s hold"] = ("paper.toml", hold_1s)
     out["as shipped, judged after a 1 s hold, squeeze 10 deg"] = ("paper.toml", {**hold_1s, "control.catch_squeeze_deg": 0.0})

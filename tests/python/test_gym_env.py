@@ -272,3 +272,10 @@ def test_the_example_runs_and_the_scripted_catcher_catches_what_run_trial_does()
     for seed in (1, 2, 3):
         assert f"scripted catcher, seed {seed}: {nc.run_trial(scenario, seed, log=False).outcome.name} " in out
     assert "random targets,   seed 3:" in out and "vector env, 8 sub-envs for 1200 steps:" in out
+
+
+def test_every_outcome_has_a_reward():
+    """The reward table names each outcome the referee can give, no more and no fewer."""
+    from ndacatch.envs.catch_task import DEFAULT_REWARDS
+
+    assert set(DEFAULT_REWARDS) == {o.name for o in nc.Outcome.__members__.values()}

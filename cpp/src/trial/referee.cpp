@@ -8,9 +8,6 @@
 #include "ndacatch/grasp/manipulability.hpp"
 
 namespace ndacatch {
-namespace {
-
-}  // namespace
 
 std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vector<WorldContact>& contacts) {
   std::vector<FingerContact> fc;

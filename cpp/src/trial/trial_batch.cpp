@@ -34,7 +34,6 @@ TrialBatch::TrialBatch(const Scenario& sc, const HandModel& hand, const CatchPla
 
 TrialOptions TrialBatch::policy_options() {
   TrialOptions o;
-  o.log = false;
   o.skip_unread_vision = false;  // a policy sees the ball on every tick, whatever the built-in controller reads
   return o;
 }

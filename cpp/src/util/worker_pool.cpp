@@ -9,16 +9,14 @@ namespace ndacatch {
 
 namespace {
 
-// Polls `done` for up to `us` microseconds, yielding the core between polls;
-// whether it became true. The mutex-guarded wait that follows is the real one.
+// Polls `done` for up to `us` microseconds, yielding the core between polls
+// (a wake through the condition variable costs 30-80 us here); the
+// mutex-guarded wait that follows is the real one.
 template <class F>
-bool spin_until(F&& done, double us) {
+void spin_until(F&& done, double us) {
   const auto t0 = std::chrono::steady_clock::now();
-  while (!done()) {
-    if (std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() > us) return false;
+  while (!done() && std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() < us)
     std::this_thread::yield();
-  }
-  return true;
 }
 
 // Long enough to bridge the caller's work between two runs (a vector env's Python, ~30 us).

@@ -38,23 +38,12 @@ TrialResult run(const Scenario& sc, const CatchPlan& plan, std::uint64_t seed, b
   return trial.result();
 }
 
-bool same_number(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
-
 void check(const Scenario& sc, const CatchPlan& plan, std::uint64_t seed, const Eigen::VectorXd* targets) {
   SCOPED_TRACE(std::string(to_string(sc.mode)) + " seed " + std::to_string(seed) +
                (targets ? ", fixed targets" : ", the controller's targets"));
   const TrialResult ref = run(sc, plan, seed, false, targets);
   const TrialResult r = run(sc, plan, seed, true, targets);
-  EXPECT_EQ(r.outcome, ref.outcome);
-  EXPECT_EQ(r.detail, ref.detail);
-  EXPECT_EQ(r.candidate, ref.candidate);
-  for (auto [x, y] : {std::pair{r.t_line1, ref.t_line1}, {r.t_line2, ref.t_line2}, {r.t_contact, ref.t_contact},
-                      {r.t_close, ref.t_close}, {r.t_arrival, ref.t_arrival}, {r.duration, ref.duration}})
-    EXPECT_TRUE(same_number(x, y)) << x << " != " << y;
-  EXPECT_EQ(r.dropped_frames, ref.dropped_frames);
-  EXPECT_EQ(r.log.ball_true, ref.log.ball_true);
-  EXPECT_EQ(r.log.q, ref.log.q);
-  EXPECT_EQ(r.log.phase, ref.log.phase);
+  test::expect_same_trial(ref, r);
   // A tick senses with the phase the previous one ended in: unseen from the hold on, the same before.
   int unseen = 0;
   for (Eigen::Index i = 1; i < r.log.t.size(); ++i) {
@@ -65,7 +54,7 @@ void check(const Scenario& sc, const CatchPlan& plan, std::uint64_t seed, const 
     } else {
       EXPECT_EQ(r.log.confidence(i), ref.log.confidence(i)) << "tick " << i;
       for (int k = 0; k < 3; ++k)
-        EXPECT_TRUE(same_number(r.log.ball_measured(i, k), ref.log.ball_measured(i, k))) << "tick " << i;
+        EXPECT_TRUE(test::same_number(r.log.ball_measured(i, k), ref.log.ball_measured(i, k))) << "tick " << i;
     }
   }
   EXPECT_GT(unseen, 50);  // every trial here reaches the hold

@@ -15,6 +15,7 @@
 using namespace ndacatch;
 using ndacatch::test::ideal;
 using ndacatch::test::ideal_plan;
+using ndacatch::test::expect_same_trial;
 using ndacatch::test::nda;
 using ndacatch::test::paper;
 using ndacatch::test::paper_plan;
@@ -39,16 +40,6 @@ TrialResult run_from_observations(const Scenario& sc, const CatchPlan& plan, std
     if (!trial.end_tick(q, Eigen::VectorXd(0))) break;
   } while (true);
   return trial.result();
-}
-
-void expect_same_trial(const TrialResult& a, const TrialResult& b) {
-  EXPECT_EQ(a.outcome, b.outcome);
-  ASSERT_EQ(a.log.t.size(), b.log.t.size());
-  EXPECT_EQ(a.log.ball_true, b.log.ball_true);  // bit for bit: the same arithmetic in the same order
-  EXPECT_EQ(a.log.q, b.log.q);
-  EXPECT_EQ(a.log.q_target, b.log.q_target);
-  EXPECT_EQ(a.log.phase, b.log.phase);
-  EXPECT_EQ(a.candidate, b.candidate);
 }
 
 }  // namespace

@@ -13,33 +13,14 @@
 #include "fixtures.hpp"
 
 using namespace ndacatch;
+using ndacatch::test::expect_same_trial;
 using ndacatch::test::nda;
 using ndacatch::test::paper;
 using ndacatch::test::paper_plan;
+using ndacatch::test::predictive;
+using ndacatch::test::predictive_plan;
 
 namespace {
-
-bool same_number(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
-
-// Everything a trial decides, and its true 1 kHz state, equal bit for bit.
-void expect_same_trial(const TrialResult& a, const TrialResult& b) {
-  EXPECT_EQ(a.outcome, b.outcome);
-  EXPECT_EQ(a.detail, b.detail);
-  EXPECT_EQ(a.candidate, b.candidate);
-  EXPECT_EQ(a.candidate_line1, b.candidate_line1);
-  for (auto [x, y] : {std::pair{a.t_line1, b.t_line1}, {a.t_line2, b.t_line2}, {a.t_contact, b.t_contact},
-                      {a.t_close, b.t_close}, {a.t_arrival, b.t_arrival}, {a.z1, b.z1}, {a.z2, b.z2},
-                      {a.sigma_achieved, b.sigma_achieved}, {a.epsilon_achieved, b.epsilon_achieved},
-                      {a.catch_point.x(), b.catch_point.x()}, {a.catch_point.z(), b.catch_point.z()},
-                      {a.duration, b.duration}})
-    EXPECT_TRUE(same_number(x, y)) << x << " != " << y;
-  EXPECT_EQ(a.fingers_holding, b.fingers_holding);
-  EXPECT_EQ(a.dropped_frames, b.dropped_frames);
-  EXPECT_EQ(a.log.ball_true, b.log.ball_true);
-  EXPECT_EQ(a.log.q, b.log.q);
-  EXPECT_EQ(a.log.q_target, b.log.q_target);
-  EXPECT_EQ(a.log.phase, b.log.phase);
-}
 
 TrialOptions all_vision() {
   TrialOptions o;
@@ -73,7 +54,9 @@ void check_mode(const Scenario& sc, const CatchPlan& plan, std::uint64_t seed) {
       EXPECT_TRUE(both_nan || ref.log.ball_measured.row(i) == r.log.ball_measured.row(i)) << "tick " << i;
     }
   }
-  if (std::isfinite(r.t_contact)) EXPECT_GT(unseen, 100);  // the hold at least
+  // Every throw here reaches the tick the cameras stop at, and runs on long after it.
+  ASSERT_TRUE(std::isfinite(predicts(sc.mode) ? r.t_close : r.t_line2));
+  EXPECT_GT(unseen, 100);
 }
 
 }  // namespace
@@ -83,10 +66,7 @@ TEST(UnreadVision, PaperModeOutcomesAndStatesAreUnchanged) {
 }
 
 TEST(UnreadVision, PredictiveModeOutcomesAndStatesAreUnchanged) {
-  Scenario sc = paper();
-  sc.mode = Mode::Predictive;
-  static const CatchPlan plan = plan_catch_grasps(nda(), planner_options(sc));
-  for (std::uint64_t seed : {1, 5}) check_mode(sc, plan, seed);
+  for (std::uint64_t seed : {1, 5}) check_mode(predictive(), predictive_plan(), seed);
 }
 
 // A tick that rendered only the tracker's window, or whole rows without their
