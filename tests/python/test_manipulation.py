@@ -12,11 +12,10 @@ import ndacatch as nc
 from ndacatch.campaign.manipulation import bootstrap_ci95, manipulation_summary, spearman
 from ndacatch.catching import SCENARIO_DIR
 
-stats = pytest.importorskip("scipy.stats")
-
 
 def test_spearman_matches_scipy_on_a_fixed_sample_with_ties():
     """Our rank correlation equals scipy.stats.spearmanr, ties included."""
+    stats = pytest.importorskip("scipy.stats")
     rng = np.random.default_rng(7)
     x = rng.normal(size=60)
     y = 0.5 * x + rng.normal(size=60)
@@ -47,6 +46,7 @@ def _record(sigma, success, grasp="planned"):
 
 def test_summary_section_has_rates_correlations_and_quartiles():
     """success_rate, spearman (rho, ci95) per measure, by_sigma_quartile and the sigma range."""
+    stats = pytest.importorskip("scipy.stats")
     recs = [_record(s, 1.0 if s > 0.5 else 0.0) for s in np.linspace(0.1, 0.9, 8)]
     recs.append({"outcome": "dropped"})
     m = manipulation_summary(recs, resamples=200)
@@ -203,3 +203,13 @@ def test_sigma_figure_is_drawn_from_records(tmp_path):
     path = plot_campaign(tmp_path, recs)
     assert path.stat().st_size > 10_000
     assert plot_campaign(tmp_path / "none", [{"outcome": "missed"}]) is None
+
+
+def test_quartile_bins_put_every_value_in_one_quarter():
+    """0..99 fall 25 to a quarter; a value on an inner edge goes to the quarter above it."""
+    from ndacatch.catching.manipulation import quartile_bins
+
+    bins, edges = quartile_bins(np.arange(100.0))
+    assert np.bincount(bins).tolist() == [25, 25, 25, 25]
+    assert edges.tolist() == [0.0, 24.75, 49.5, 74.25, 99.0]
+    assert quartile_bins(np.arange(5.0))[0].tolist() == [0, 1, 2, 3, 3]

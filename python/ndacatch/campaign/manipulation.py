@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ndacatch.campaign.runner import _worker
+from ndacatch.catching.manipulation import quartile_bins
 
 MEASURES = ("success", "task_time", "tracking_error", "slip", "friction_margin")
 
@@ -91,8 +92,7 @@ def _quartiles(recs: list[dict], key: str) -> tuple[list, list]:
         return [None] * 4, []
     sigma = np.array([m[key] for m in sel])
     success = np.array([m["success"] for m in sel])
-    edges = np.percentile(sigma, [0, 25, 50, 75, 100])
-    bins = np.clip(np.searchsorted(edges[1:-1], sigma, side="right"), 0, 3)
+    bins, edges = quartile_bins(sigma)
     rates = [float(success[bins == k].mean()) if (bins == k).any() else None for k in range(4)]
     return rates, [float(e) for e in edges]
 

@@ -18,7 +18,12 @@ from ndacatch.catching.scenario import scenario_hand, scenario_plan
 
 GRASPS = ("planned", "primary", "poorest")
 # The measures whose rank correlation with the achieved sigma a campaign reports.
-MEASURES = ("success", "task_time", "tracking_error", "slip", "friction_margin")
+
+def quartile_bins(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each value's quarter of `values` (0-3, lowest first; a value on an inner edge goes to the
+    quarter above it) and the five quartile edges."""
+    edges = np.percentile(values, [0, 25, 50, 75, 100])
+    return np.clip(np.searchsorted(edges[1:-1], values, side="right"), 0, 3), edges
 
 _plans: dict = {}
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ndacatch._matplotlib import pyplot as _pyplot
+from ndacatch.catching.manipulation import quartile_bins
 
 
 def plot_pose(manipulation: dict, path, title: str = "") -> None:
@@ -53,10 +54,10 @@ def _rate_bars(ax, sigma: np.ndarray, success: np.ndarray) -> None:
         for v in levels:
             ax.plot([v - width, v + width], [success[sigma == v].mean()] * 2, "k-", lw=3)
         return
-    edges = np.percentile(sigma, [0, 25, 50, 75, 100])
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        inside = (sigma >= lo) & (sigma <= hi)
-        ax.plot([lo, hi], [success[inside].mean()] * 2, "k-", lw=2.5)
+    bins, edges = quartile_bins(sigma)  # as the summary's rates: each trial in one quarter
+    for k in range(4):
+        if (bins == k).any():
+            ax.plot([edges[k], edges[k + 1]], [success[bins == k].mean()] * 2, "k-", lw=2.5)
 
 
 def plot_sigma_success(records: list[dict], path) -> None:
