@@ -236,8 +236,8 @@ struct BlobTracker::Impl {
   }
 
   // Fast path: threshold + moments in a window around the prediction.
-  BallMeasurement track_window(const Eigen::Vector2d& pred) {
-    const cv::Rect win = track_rect(pred);
+  BallMeasurement track_window(const Eigen::Vector2d& pred) { return track_in(track_rect(pred)); }
+  BallMeasurement track_in(const cv::Rect& win) {
     if (win.empty()) return {};
     return evaluate(window_blob(gray, win, static_cast<int>(std::floor(opt.threshold)), opt.polarity == Polarity::Bright));
   }
@@ -377,15 +377,22 @@ TrackState BlobTracker::state() const { return impl_->state; }
 const Camera& BlobTracker::camera() const { return impl_->camera; }
 const BlobTrackerOptions& BlobTracker::options() const { return impl_->opt; }
 
+namespace {
+// An image of the camera's size, not null.
+void check_image(const Camera& camera, const std::uint8_t* image, int width, int height) {
+  if (!image) throw std::invalid_argument("image must not be null");
+  if (width <= 0 || height <= 0) throw std::invalid_argument("image is empty (zero width or height)");
+  if (width != camera.width() || height != camera.height())
+    throw std::invalid_argument("image is " + std::to_string(width) + " x " + std::to_string(height) +
+                                ", the camera's is " + std::to_string(camera.width()) + " x " +
+                                std::to_string(camera.height()));
+}
+}  // namespace
+
 BallMeasurement BlobTracker::update(const std::uint8_t* image, int width, int height, int channels,
                                     std::size_t stride) {
   Impl& s = *impl_;
-  if (!image) throw std::invalid_argument("image must not be null");
-  if (width <= 0 || height <= 0) throw std::invalid_argument("image is empty (zero width or height)");
-  if (width != s.camera.width() || height != s.camera.height())
-    throw std::invalid_argument("image is " + std::to_string(width) + " x " + std::to_string(height) +
-                                ", the camera's is " + std::to_string(s.camera.width()) + " x " +
-                                std::to_string(s.camera.height()));
+  check_image(s.camera, image, width, height);
   if (channels != 1 && channels != 3) throw std::invalid_argument("channels must be 1 or 3");
   const std::size_t row = static_cast<std::size_t>(width) * channels;
   if (stride == 0) stride = row;
@@ -423,14 +430,11 @@ PixelRect BlobTracker::window() const {
 
 std::optional<BallMeasurement> BlobTracker::update_window(const std::uint8_t* image, int width, int height) {
   Impl& s = *impl_;
-  if (!image) throw std::invalid_argument("image must not be null");
-  if (width != s.camera.width() || height != s.camera.height())
-    throw std::invalid_argument("image is " + std::to_string(width) + " x " + std::to_string(height) +
-                                ", the camera's is " + std::to_string(s.camera.width()) + " x " +
-                                std::to_string(s.camera.height()));
-  if (window().empty()) throw std::invalid_argument("update_window: the tracker has no window (it must search the whole frame)");
+  check_image(s.camera, image, width, height);
+  const cv::Rect win = s.history == 0 ? cv::Rect() : s.track_rect(s.predicted());
+  if (win.empty()) throw std::invalid_argument("update_window: the tracker has no window (it must search the whole frame)");
   s.gray = cv::Mat(height, width, CV_8UC1, const_cast<std::uint8_t*>(image));
-  BallMeasurement m = s.track_window(s.predicted());
+  BallMeasurement m = s.track_in(win);
   s.gray = cv::Mat();
   if (!m.found) return std::nullopt;
   s.settle(m, true);
