@@ -98,7 +98,6 @@ void ManipulationController::hold(const Eigen::VectorXd& q, const ObjectPose& po
   hand_.check_q(q);
   q_ref_ = q;
   targets_ = q;
-  tau_squeeze_ = Eigen::VectorXd::Zero(q.size());
   start_ = goal_ = pose;
   displacement_.setZero();
   t0_ = t;
@@ -197,9 +196,9 @@ const Eigen::VectorXd& ManipulationController::update(double t, double dt, const
   // every contact, its joint torques, and the offsets the servo turns into them.
   const Eigen::VectorXd lambda =
       settings_.grip_force * controllable_internal_force(G, J, normal_squeeze(static_cast<int>(contacts.size())));
-  tau_squeeze_ = J.transpose() * lambda;
+  const Eigen::VectorXd tau = J.transpose() * lambda;
   const double cap = settings_.squeeze_deg * M_PI / 180.0;
-  const Eigen::VectorXd offset = tau_squeeze_.cwiseQuotient(stiffness).cwiseMax(-cap).cwiseMin(cap);
+  const Eigen::VectorXd offset = tau.cwiseQuotient(stiffness).cwiseMax(-cap).cwiseMin(cap);
   targets_ = (q_ref_ + offset).cwiseMax(L.col(0)).cwiseMin(L.col(1));
   return targets_;
 }

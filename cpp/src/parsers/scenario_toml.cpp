@@ -323,11 +323,6 @@ void read_manipulation(Reader& r, ManipulationSettings& m) {
   mp.texts("grasps", m.grasps);
   mp.flag("one_task_per_trial", m.one_task_per_trial);
   mp.finish();
-  try {
-    validate(m);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("scenario: ") + e.what());
-  }
 }
 
 Scenario from_table(const toml::table& root) {

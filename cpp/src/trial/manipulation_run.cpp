@@ -79,23 +79,6 @@ Contact look(const World& world, const Eigen::VectorXd& q, const Eigen::VectorXd
   return c;
 }
 
-double grasp_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
-                   const std::vector<FingerContact>& fc) {
-  if (fc.empty()) return NAN;
-  Eigen::MatrixXd P(fc.size(), 3), N(fc.size(), 3);
-  for (std::size_t i = 0; i < fc.size(); ++i) {
-    P.row(i) = fc[i].point.transpose();
-    N.row(i) = fc[i].normal.transpose();
-  }
-  try {
-    return manipulability(grasp_matrix(P, N, std::vector<ContactModel>(fc.size(), ContactModel::HardFinger), center),
-                          hand.hand_jacobian(q, fc))
-        .sigma;
-  } catch (const std::invalid_argument&) {
-    return NAN;
-  }
-}
-
 // The running sums of one task's measures.
 struct TaskMeter {
   TaskResult r;
@@ -175,7 +158,7 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
   const Eigen::VectorXd catch_targets = world.reference().target();
   Contact c = look(world, world.q(), world.qd());
   ManipulationResult out;
-  out.sigma_start = grasp_sigma(hand, world.q(), pose.position, c.fingers);
+  out.sigma_start = held_sigma(hand, world.q(), pose.position, c.fingers);
   ctrl.hold(world.q(), pose, world.time());
   const int settle = static_cast<int>(std::lround(s.settle / dt)), per_task = static_cast<int>(std::lround(s.budget / dt));
   const int n = settle + per_task * static_cast<int>(tasks.size());

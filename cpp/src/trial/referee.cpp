@@ -9,6 +9,22 @@
 
 namespace ndacatch {
 
+double held_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
+                  const std::vector<FingerContact>& fc) {
+  if (fc.empty()) return NAN;
+  Eigen::MatrixX3d P(fc.size(), 3), N(fc.size(), 3);
+  for (std::size_t i = 0; i < fc.size(); ++i) {
+    P.row(i) = fc[i].point.transpose();
+    N.row(i) = fc[i].normal.transpose();
+  }
+  try {
+    const std::vector<ContactModel> models(fc.size(), ContactModel::HardFinger);
+    return manipulability(grasp_matrix(P, N, models, center), hand.hand_jacobian(q, fc)).sigma;
+  } catch (const std::invalid_argument&) {
+    return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
+  }
+}
+
 std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vector<WorldContact>& contacts) {
   std::vector<FingerContact> fc;
   for (int f = 0; f < hand.n_fingers(); ++f) {
@@ -27,19 +43,6 @@ std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vecto
 }
 
 namespace {
-
-// sigma of the held grasp, G about the ball's centre.
-double achieved_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
-                      const std::vector<FingerContact>& fc, const Eigen::MatrixX3d& P, const Eigen::MatrixX3d& N) {
-  if (fc.empty()) return NAN;
-  try {
-    const std::vector<ContactModel> models(fc.size(), ContactModel::HardFinger);
-    const Eigen::MatrixXd G = grasp_matrix(P, N, models, center);
-    return manipulability(G, hand.hand_jacobian(q, fc)).sigma;
-  } catch (const std::invalid_argument&) {
-    return NAN;  // e.g. two contacts leave the object free to spin: not kinematically identical
-  }
-}
 
 // epsilon (L1) of the held grasp with the nominal fingertip friction: 0 without force closure.
 double achieved_epsilon(const Eigen::MatrixX3d& P, const Eigen::MatrixX3d& N, const Eigen::Vector3d& center,
@@ -208,7 +211,7 @@ bool Referee::judge_contact(const TrueState& s, const std::set<int>& fingers, bo
       v_.held_points.row(i) = fc[i].point.transpose();
       v_.held_normals.row(i) = fc[i].normal.transpose();
     }
-    v_.sigma_achieved = achieved_sigma(*s.hand, s.q, s.ball, fc, v_.held_points, v_.held_normals);
+    v_.sigma_achieved = held_sigma(*s.hand, s.q, s.ball, fc);
     v_.epsilon_achieved = achieved_epsilon(v_.held_points, v_.held_normals, s.ball, friction_);
   } else {
     v_.outcome = lost(fingers.empty() ? Outcome::BouncedOff : Outcome::Dropped);

@@ -31,7 +31,11 @@ void validate(const Scenario& s) {
   if (!(s.control.reach_tolerance >= 0 && s.control.reach_tolerance <= 0.1))
     fail("control.reach_tolerance", "must be in [0, 0.1] m");
   if (!(s.duration > 0 && s.duration <= 60)) fail("duration", "must be in (0, 60] s");
-  validate(s.manipulation);
+  try {
+    validate(s.manipulation);
+  } catch (const std::invalid_argument& e) {  // named as the scenario's other keys are
+    throw std::invalid_argument(std::string("scenario: ") + e.what());
+  }
   const auto& c = s.control;
   if (!(c.x1 > c.x2 && c.x2 > s.planner.x_c))
     fail("lines", "need x1 > x2 > x3 (the ball flies toward -x), got " + std::to_string(c.x1) + ", " +

@@ -75,7 +75,6 @@ class ManipulationController {
 
   ObjectPose reference(double t) const;  // the commanded pose at t
   const ObjectPose& goal() const { return goal_; }
-  const Eigen::VectorXd& squeeze_torque() const { return tau_squeeze_; }  // J^T lambda of the last update (N m)
 
  private:
   double path(double t, double* rate) const;  // s in [0, 1] along the motion, and ds/dt
@@ -85,7 +84,7 @@ class ManipulationController {
   ObjectPose start_, goal_;
   Eigen::Matrix<double, 6, 1> displacement_ = Eigen::Matrix<double, 6, 1>::Zero();
   double t0_ = 0.0, s_rate_ = 0.0, s_accel_ = 0.0, duration_ = 0.0;
-  Eigen::VectorXd q_ref_, targets_, tau_squeeze_;
+  Eigen::VectorXd q_ref_, targets_;
 };
 
 }  // namespace ndacatch

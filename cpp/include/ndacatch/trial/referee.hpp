@@ -63,6 +63,10 @@ struct TrueState {
 // The grasp the hand actually holds: one hard-finger contact per touching
 // finger (the mean of its contact points and of its normals).
 std::vector<FingerContact> held_contacts(const HandModel& hand, const std::vector<WorldContact>& contacts);
+// sigma of a held grasp (hard-finger contacts, G about the ball's centre); NaN
+// without contacts or where the contacts leave the ball free.
+double held_sigma(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& center,
+                  const std::vector<FingerContact>& fc);
 
 // What the referee found, beyond the outcome.
 struct Verdict {
