@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/planning/catch_planner.hpp"
 #include "ndacatch/parsers/scenario_toml.hpp"
 #include "ndacatch/kinematics/hand_model.hpp"
@@ -99,7 +100,6 @@ Stat stat(std::vector<double> v) {
 
 
 constexpr const char* kStages[] = {"physics", "render", "track", "control", "total"};
-constexpr const char* kPhases[] = {"standby", "preshape", "catching", "holding"};  // Phase values 0..3
 
 // The stages' per-tick times (and their sum) of the ticks whose phase is
 // `phase` (-1: every tick).
@@ -120,9 +120,9 @@ struct PhaseCost {
   std::array<Stat, 5> stages;
 };
 
-std::array<PhaseCost, 4> phase_costs(const StageTimes& t, double total_us) {
-  std::array<PhaseCost, 4> out;
-  for (int p = 0; p < 4; ++p) {
+std::array<PhaseCost, kPhaseCount> phase_costs(const StageTimes& t, double total_us) {
+  std::array<PhaseCost, kPhaseCount> out;
+  for (int p = 0; p < kPhaseCount; ++p) {
     const auto c = stage_columns(t, p);
     PhaseCost& pc = out[p];
     pc.ticks = c[4].size();
@@ -140,7 +140,7 @@ struct Totals {
 };
 
 void print_json(const Args& a, const std::string& name, const Totals& t, const std::map<std::string, int>& outcomes, const std::array<Stat, 5>& st,
-                const std::array<PhaseCost, 4>& ph) {
+                const std::array<PhaseCost, kPhaseCount>& ph) {
   std::printf("{\"scenario\": \"%s\", \"trials\": %d, \"seed\": %llu, \"plan_s\": %.4f, \"plan_cpu_s\": %.4f, \"simulated_s\": %.4f, "
               "\"wall_s\": %.4f, \"cpu_s\": %.4f, \"real_time_factor\": %.3f, \"real_time_factor_cpu\": %.3f, "
               "\"outcomes\": {",
@@ -158,9 +158,9 @@ void print_json(const Args& a, const std::string& name, const Totals& t, const s
   std::printf("}, \"tick_us\": {");
   stages(st);
   std::printf("}, \"phases\": {");
-  for (int p = 0; p < 4; ++p) {
+  for (int p = 0; p < kPhaseCount; ++p) {
     std::printf("%s\"%s\": {\"ticks\": %zu, \"share_ticks\": %.4f, \"share_time\": %.4f, \"tick_us\": {", p ? ", " : "",
-                kPhases[p], ph[p].ticks, ph[p].share_ticks, ph[p].share_time);
+                to_string(static_cast<Phase>(p)), ph[p].ticks, ph[p].share_ticks, ph[p].share_time);
     stages(ph[p].stages);
     std::printf("}}");
   }
@@ -180,9 +180,9 @@ void print_report(const Args& a, const std::string& name, const Totals& t, const
   std::printf("\n\nper tick (us)     mean    median       p99\n");
   for (int k = 0; k < 5; ++k) std::printf("%-12s %9.2f %9.2f %9.2f\n", kStages[k], st[k].mean, st[k].median, st[k].p99);
   std::printf("\nper phase (mean us per tick)  ticks  time   physics  render   track control   total\n");
-  for (int p = 0; p < 4; ++p) {
+  for (int p = 0; p < kPhaseCount; ++p) {
     const auto& s = ph[p].stages;
-    std::printf("%-12s %15.1f %% %4.0f %% %8.2f %7.2f %7.2f %7.2f %7.2f\n", kPhases[p], 100 * ph[p].share_ticks,
+    std::printf("%-12s %15.1f %% %4.0f %% %8.2f %7.2f %7.2f %7.2f %7.2f\n", to_string(static_cast<Phase>(p)), 100 * ph[p].share_ticks,
                 100 * ph[p].share_time, s[0].mean, s[1].mean, s[2].mean, s[3].mean, s[4].mean);
   }
   std::printf("\nsimulated %.2f s in %.2f s: real-time factor %.1fx (%.1fx of CPU time: %.2f s)\n", t.sim, t.wall,

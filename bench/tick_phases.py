@@ -12,7 +12,7 @@ import sys
 
 import numpy as np
 
-PHASES = ("standby", "preshape", "catching", "holding")
+PHASES = ("standby", "preshape", "catching", "holding")  # _core.PHASES, which builds before it lack
 STAGES = ("physics", "render", "track", "control")
 
 

@@ -129,6 +129,10 @@ void init_trial_stepping(py::module_& m) {
   def_trial_sensing(c);
 
   m.attr("OBSERVATION_BALL_SIZE") = kBallObservationSize;
+  // The controller's phases by value (a Trial's phase, the logs' phase column).
+  py::tuple phases(kPhaseCount);
+  for (int p = 0; p < kPhaseCount; ++p) phases[p] = to_string(static_cast<Phase>(p));
+  m.attr("PHASES") = phases;
   m.def("observation_size", &observation_size, py::arg("n_joints"), py::arg("n_arm"),
         "Length of a Trial's observation vector for a hand with n_joints and an arm with n_arm joints.");
 

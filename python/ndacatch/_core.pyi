@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'OBSERVATION_BALL_SIZE', 'Outcome', 'PhaseController', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'Trial', 'TrialBatch', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'observation_size', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
+__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'OBSERVATION_BALL_SIZE', 'Outcome', 'PHASES', 'PhaseController', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'Trial', 'TrialBatch', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'observation_size', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
 class ContactModel:
     """
     Contact model of one finger contact (seed 001, section 2). The value is the number of rows it contributes in a spatial grasp.
@@ -2144,4 +2144,5 @@ def world_scene(world: World) -> Scene:
     """
 DEFAULT_RTOL: float = 1e-09
 OBSERVATION_BALL_SIZE: int = 10
+PHASES: tuple = ('standby', 'preshape', 'catching', 'holding')
 __version__: str = '0.1.0'

@@ -80,7 +80,7 @@ def test_the_recorded_values_are_the_trials(recording):
     assert r.t[first_hand] == r.t_contact  # the referee's first contact
     events = [t for t in columns["/events"]["TextLog:text"]]
     assert any(e[0] == "outcome: caught" for e in events) and r.outcome == nc.Outcome.caught
-    assert any("first contact" in e[0] for e in events) and any("pre-shape" in e[0] for e in events)
+    assert any("first contact" in e[0] for e in events) and any("preshape" in e[0] for e in events)
 
 
 def test_without_rerun_the_option_is_a_clear_error(tmp_path, monkeypatch, capsys):

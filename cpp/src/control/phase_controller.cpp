@@ -7,6 +7,16 @@
 
 namespace ndacatch {
 
+const char* to_string(Phase phase) {
+  switch (phase) {
+    case Phase::Standby: return "standby";
+    case Phase::Preshape: return "preshape";
+    case Phase::Catching: return "catching";
+    case Phase::Holding: return "holding";
+  }
+  return "unknown";
+}
+
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr std::size_t kVelocityWindow = 12;  // measurements in the velocity fit (12 ms at 1 kHz)

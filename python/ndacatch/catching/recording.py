@@ -26,7 +26,7 @@ import numpy as np
 
 from ndacatch import _core
 from ndacatch.catching.scenario import scenario_hand, scenario_plan
-from ndacatch.catching.trial_plots import PHASES
+from ndacatch._core import PHASES
 from ndacatch.data import NDA_HAND_URDF
 
 JPEG_QUALITY = 90  # the images are for eyes: raw 1 kHz frames would be ~65 kB each

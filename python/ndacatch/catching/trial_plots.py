@@ -7,7 +7,7 @@ import numpy as np
 from ndacatch import _core
 from ndacatch._matplotlib import pyplot as _pyplot
 
-PHASES = ("standby", "pre-shape", "catching", "holding")
+PHASES = _core.PHASES  # the controller's phase names, by value
 
 
 def _event_lines(ax, result):

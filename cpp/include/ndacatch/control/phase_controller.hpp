@@ -45,6 +45,8 @@
 namespace ndacatch {
 
 enum class Phase { Standby = 0, Preshape = 1, Catching = 2, Holding = 3 };
+constexpr int kPhaseCount = 4;
+const char* to_string(Phase phase);  // "standby", "preshape", "catching", "holding"
 
 struct BallObservation {
   bool found = false;
