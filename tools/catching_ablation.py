@@ -22,6 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from realism_ablation import markdown, put, to_toml  # noqa: E402  (one table and TOML writer for both)
 
 from ndacatch import campaign  # noqa: E402
+from ndacatch.campaign.statistics import CONTACT_KEYS  # noqa: E402
 from ndacatch.catching.scenario import SCENARIO_DIR  # noqa: E402
 
 # Each lever: the [control] keys that switch it on (ControlSettings, control_settings.hpp).
@@ -70,7 +71,7 @@ def scenario_file(base: str, keys: dict, d: Path) -> Path:
 def contact_line(summary: dict) -> str:
     """How the ball met the hand, from a campaign summary's spreads."""
     parts = []
-    for key, unit in (("contact_speed", "m/s"), ("peak_impact_force", "N"), ("held_time", "s")):
+    for key, unit in CONTACT_KEYS.items():
         q = summary.get(key)
         if q:
             parts.append(f"{key} {q['median']:.3g} {unit} (p5 {q['p5']:.3g}, p95 {q['p95']:.3g})")
@@ -105,7 +106,7 @@ def main(argv=None) -> int:
             s = campaign.run_campaign(str(path), trials=args.trials, seed=args.seed, out_dir=str(d / mode),
                                       mode=mode, workers=args.workers, progress=False)
             results[row][mode] = {"caught": s["caught"], "trials": s["trials"], "outcomes": s["outcomes"],
-                                  "contact": {k: s.get(k) for k in ("contact_speed", "peak_impact_force", "held_time")}}
+                                  "contact": {k: s.get(k) for k in CONTACT_KEYS}}
             print(f"{row:45s} {mode:10s} {s['caught']}/{s['trials']}  {s['outcomes']}  {contact_line(s)}", flush=True)
     modes = args.modes.split(",")
     note = (f"{args.trials} throws per cell, seeds from {args.seed}; "

@@ -15,6 +15,10 @@ import numpy as np
 from ndacatch.campaign.records import SUMMARY, record_mode
 
 
+
+# How the ball met the hand, per trial with a contact (TrialResult), with their units.
+CONTACT_KEYS = {"contact_speed": "m/s", "peak_impact_force": "N", "held_time": "s"}
+
 def wilson95(successes: int, n: int) -> tuple[float, float]:
     """Wilson score interval at 95 % (z = 1.959964) for a binomial proportion."""
     if n <= 0:
@@ -83,7 +87,7 @@ def summarize(records: list[dict]) -> dict:
         eps = [r["epsilon_achieved"] for r in recs if r["outcome"] == "caught" and r.get("epsilon_achieved") is not None]
         if eps:  # 0 counts: a catch held without force closure
             out["epsilon_achieved"] = spread(eps)
-        for key in ("contact_speed", "peak_impact_force", "held_time"):
+        for key in CONTACT_KEYS:
             vals = [r[key] for r in recs if r.get(key) is not None]
             if vals:
                 out[key] = spread(vals)
