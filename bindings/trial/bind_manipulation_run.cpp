@@ -1,3 +1,7 @@
+#include <algorithm>
+#include <iterator>
+#include <utility>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -41,22 +45,27 @@ py::dict result_dict(const ManipulationResult& r) {
   return d;
 }
 
+// The settings' numbers by name: what keyword overrides set and settings_dict reports.
+constexpr std::pair<const char*, double ManipulationSettings::*> kNumbers[] = {
+    {"translation", &ManipulationSettings::translation},   {"rotation_deg", &ManipulationSettings::rotation_deg},
+    {"budget", &ManipulationSettings::budget},             {"tolerance", &ManipulationSettings::tolerance},
+    {"tolerance_deg", &ManipulationSettings::tolerance_deg}, {"speed_fraction", &ManipulationSettings::speed_fraction},
+    {"feedback_hz", &ManipulationSettings::feedback_hz},   {"squeeze_deg", &ManipulationSettings::squeeze_deg},
+    {"grip_force", &ManipulationSettings::grip_force},     {"settle", &ManipulationSettings::settle},
+};
+
 // ManipulationSettings from keyword overrides (tasks=[...], budget=0.3, ...).
 ManipulationSettings settings_from(ManipulationSettings s, const py::dict& kw) {
   for (const auto& [key, value] : kw) {
     const std::string k = py::str(key);
-    if (k == "tasks") s.tasks = value.cast<std::vector<std::string>>();
+    const auto number = std::find_if(std::begin(kNumbers), std::end(kNumbers), [&](const auto& n) { return k == n.first; });
+    if (number != std::end(kNumbers)) s.*(number->second) = py_convert::scalar(value, number->first);
+    else if (k == "tasks") s.tasks = value.cast<std::vector<std::string>>();
     else if (k == "grasps") s.grasps = value.cast<std::vector<std::string>>();
-    else if (k == "translation") s.translation = py_convert::scalar(value, "translation");
-    else if (k == "rotation_deg") s.rotation_deg = py_convert::scalar(value, "rotation_deg");
-    else if (k == "budget") s.budget = py_convert::scalar(value, "budget");
-    else if (k == "tolerance") s.tolerance = py_convert::scalar(value, "tolerance");
-    else if (k == "tolerance_deg") s.tolerance_deg = py_convert::scalar(value, "tolerance_deg");
-    else if (k == "speed_fraction") s.speed_fraction = py_convert::scalar(value, "speed_fraction");
-    else if (k == "feedback_hz") s.feedback_hz = py_convert::scalar(value, "feedback_hz");
-    else if (k == "squeeze_deg") s.squeeze_deg = py_convert::scalar(value, "squeeze_deg");
-    else if (k == "grip_force") s.grip_force = py_convert::scalar(value, "grip_force");
-    else if (k == "settle") s.settle = py_convert::scalar(value, "settle");
+    else if (k == "one_task_per_trial") {
+      if (!py::isinstance<py::bool_>(value)) throw py::value_error("manipulation: one_task_per_trial must be True or False");
+      s.one_task_per_trial = value.cast<bool>();
+    }
     else throw py::value_error("manipulation: unknown setting '" + k + "'");
   }
   validate(s);
@@ -67,17 +76,8 @@ py::dict settings_dict(const ManipulationSettings& s) {
   py::dict d;
   d["tasks"] = s.tasks;
   d["grasps"] = s.grasps;
-  d["translation"] = s.translation;
-  d["rotation_deg"] = s.rotation_deg;
-  d["budget"] = s.budget;
-  d["tolerance"] = s.tolerance;
-  d["tolerance_deg"] = s.tolerance_deg;
-  d["speed_fraction"] = s.speed_fraction;
-  d["feedback_hz"] = s.feedback_hz;
-  d["squeeze_deg"] = s.squeeze_deg;
-  d["grip_force"] = s.grip_force;
+  for (const auto& [name, member] : kNumbers) d[name] = s.*member;
   d["one_task_per_trial"] = s.one_task_per_trial;
-  d["settle"] = s.settle;
   return d;
 }
 

@@ -119,6 +119,8 @@ def test_bad_calls_are_clear_errors():
         nc.manipulate(world, budjet=0.3)
     with pytest.raises(ValueError, match="budget"):
         nc.manipulate(world, budget=-1.0)
+    with pytest.raises(ValueError, match="one_task_per_trial must be True or False"):
+        nc.manipulate(world, one_task_per_trial=1)
     with pytest.raises(ValueError, match="grasp must be one of"):
         nc.run_manipulation_trial(nc.load_scenario(SCENARIO_DIR / "ideal.toml"), 0, grasp="best")
 
