@@ -34,19 +34,55 @@ void JointReference::set_target(const Eigen::VectorXd& target) {
   target_ = target.cwiseMax(lower_).cwiseMin(upper_);
 }
 
+namespace {
+// The strict reference's velocity for the next tick: the largest w within
+// a_max dt of v (and within v_max) from which a full-deceleration profile,
+// integrated as the reference is (trapezoidal), still stops exactly on the
+// target. Braking from w at a per tick covers D(w) = h ((n - 1/2) w - a h
+// n (n - 1) / 2) for w in ((n - 1) a h, n a h], so this tick's step plus
+// D(w) equals the distance e left where w = (G + a h n (n - 1) / 2) / n,
+// G = e / h - v / 2, n the smallest with a h n (n + 1) / 2 >= G. Where no
+// such w is reachable (the target moved inside the braking distance) it
+// brakes at a and comes back: it never passes a target it can stop on.
+// The continuous rule sqrt(2 a e) does not stop on the 1 ms grid: it passes
+// the target at more than a dt and dithers around it for ever (a 6-tick
+// cycle at 3 rad/s with the fingers' 3000 rad/s^2).
+double strict_velocity(double e, double v, double a, double v_max, double h) {
+  const double s = e > 0 || (e == 0 && v < 0) ? 1.0 : -1.0;  // toward the target
+  const double E = s * e, u = s * v, ah = a * h;
+  const double lo = std::max(u - ah, -v_max), hi = std::min(u + ah, v_max);
+  double G = E / h - 0.5 * u;  // what is left for the braking, in velocity units
+  if (G < 0 && G > -1e-9 * ah) G = 0;  // on the profile, to rounding
+  if (G < 0) return s * lo;            // it cannot stop on the target: brake, pass, come back
+  double n = std::max(1.0, std::ceil(0.5 * (std::sqrt(1.0 + 8.0 * G / ah) - 1.0)));
+  while (n > 1 && ah * 0.5 * (n - 1) * n >= G) n -= 1;  // the square root's rounding
+  while (ah * 0.5 * n * (n + 1) < G) n += 1;
+  const double w = (G + ah * 0.5 * n * (n - 1)) / n;
+  return s * std::clamp(w, lo, std::max(lo, hi));
+}
+}  // namespace
+
 void JointReference::step(double dt) {
   for (Eigen::Index i = 0; i < q_.size(); ++i) {
-    const double e = target_(i) - q_(i);
+    const double e = target_(i) - q_(i), a = a_max_(i);
+    if (strict_) {
+      const double v_new = strict_velocity(e, qd_(i), a, v_max_(i), dt);
+      const double q_new = q_(i) + 0.5 * (qd_(i) + v_new) * dt;
+      // On the target to rounding (the profile's last step): rest there.
+      const bool arrived = std::abs(v_new) <= 1e-9 * a * dt && std::abs(target_(i) - q_new) <= 1e-9 * a * dt * dt;
+      q_(i) = arrived ? target_(i) : q_new;
+      qd_(i) = arrived ? 0.0 : v_new;
+      continue;
+    }
     // Fastest velocity that can still stop at the target within the acceleration limit.
-    const double v_stop = std::sqrt(2.0 * a_max_(i) * std::abs(e));
+    const double v_stop = std::sqrt(2.0 * a * std::abs(e));
     const double v_des = std::copysign(std::min(v_max_(i), v_stop), e);
-    const double dv = std::clamp(v_des - qd_(i), -a_max_(i) * dt, a_max_(i) * dt);
+    const double dv = std::clamp(v_des - qd_(i), -a * dt, a * dt);
     const double v_new = qd_(i) + dv;
     double q_new = q_(i) + 0.5 * (qd_(i) + v_new) * dt;
-    // Land exactly on the target instead of dithering around it (strict: only
-    // when stopping there is within the acceleration limit).
+    // Land exactly on the target instead of dithering around it.
     const bool passes = (e > 0 && q_new >= target_(i)) || (e < 0 && q_new <= target_(i)) || e == 0;
-    if (passes && (!strict_ || std::abs(v_new) <= a_max_(i) * dt)) {
+    if (passes) {
       q_new = target_(i);
       qd_(i) = 0.0;
     } else {

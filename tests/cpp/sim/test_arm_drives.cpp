@@ -34,19 +34,26 @@ WorldOptions stage(bool realistic) {
 // distance from it after `settled_after` seconds.
 struct Move {
   double peak_acceleration = 0, final_error = 0, settle_time = -1, late_error = 0;
+  double late_ripple = 0;  // the largest peak-to-peak swing of a joint after settled_after: the ringing
 };
 Move move_to(const Eigen::Vector3d& target, const WorldOptions& o, double settled_after = 0.2) {
   World w(arm_hand(), o);
   w.set_arm_targets(target);
   std::vector<Eigen::VectorXd> v(11, w.arm_qd());  // at rest before the move
   Move m;
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(target.size(), INFINITY), hi = -lo;
   for (int i = 0; i < 400; ++i) {
     w.step();
     v.push_back(w.arm_qd());
     for (int k : {0, 1}) m.peak_acceleration = std::max(m.peak_acceleration, std::abs(v.back()(k) - v[v.size() - 11](k)) / 0.01);
     if (m.settle_time < 0 && (w.arm_q() - target).norm() < 1e-3) m.settle_time = w.time();
-    if (w.time() >= settled_after) m.late_error = std::max(m.late_error, (w.arm_q() - target).norm());
+    if (w.time() >= settled_after) {
+      m.late_error = std::max(m.late_error, (w.arm_q() - target).norm());
+      lo = lo.cwiseMin(w.arm_q());
+      hi = hi.cwiseMax(w.arm_q());
+    }
   }
+  m.late_ripple = (hi - lo).maxCoeff();
   m.final_error = (w.arm_q() - target).norm();
   return m;
 }
@@ -169,14 +176,19 @@ TEST(ArmDrives, AShapedMoveLeavesTheModeAtRest) {
   const Move shaped = move_to(target, with_mode(40, 0.02, true), settled);
   const Move unshaped = move_to(target, with_mode(40, 0.02, false), settled);
   std::printf("arm move with a 40 Hz mode: peak 10 ms acceleration %.1f m/s^2 shaped, %.1f unshaped; "
-              "after %.3f s within %.3f mm / %.3f mm; settled (1 mm) at %.3f s / %.3f s\n",
+              "after %.3f s within %.3f mm / %.3f mm, ringing %.3f mm / %.3f mm peak to peak; settled (1 mm) at "
+              "%.3f s / %.3f s\n",
               shaped.peak_acceleration, unshaped.peak_acceleration, settled, 1e3 * shaped.late_error,
-              1e3 * unshaped.late_error, shaped.settle_time, unshaped.settle_time);
+              1e3 * unshaped.late_error, 1e3 * shaped.late_ripple, 1e3 * unshaped.late_ripple, shaped.settle_time,
+              unshaped.settle_time);
   EXPECT_LE(shaped.peak_acceleration, WorldOptions{}.servo.arm_linear_acceleration);
   EXPECT_GT(shaped.settle_time, 0);
   EXPECT_LT(shaped.settle_time, settled);
   EXPECT_LT(shaped.late_error, 1e-3);
-  EXPECT_GT(unshaped.late_error, 2 * shaped.late_error);
+  // What is left of the shaped move is the position loop's static offset, not the mode.
+  EXPECT_LT(shaped.late_ripple, 1e-5);
+  EXPECT_GT(unshaped.late_ripple, 10 * shaped.late_ripple);
+  EXPECT_GT(unshaped.late_ripple, 5e-5);
 }
 
 // The mode is the arm's: a hand alone (paper and predictive modes) with the
