@@ -43,7 +43,7 @@ def rows() -> dict[str, tuple[str, dict]]:
     out = {"realistic default (no lever)": ("paper.toml", NO_LEVER)}
     out.update({f"+ {name}": ("paper.toml", {**NO_LEVER, **keys}) for name, keys in LEVERS.items()})
     out["all levers"] = ("paper.toml", ALL)
-    out["realistic default as shipped (arm: impedance 15 Hz, zeta 2, squeeze 6 deg)"] = ("paper.toml", {})
+    out["realistic default as shipped (arm: impedance 15 Hz, zeta 2, squeeze 5 deg)"] = ("paper.toml", {})
     out["as shipped, with squeeze_deg's 10 deg (catch_squeeze_deg = 0)"] = ("paper.toml",
                                                                             {"control.catch_squeeze_deg": 0.0})
     hold_1s = {"control.hold_time": 1.0, "duration": 1.8}
@@ -52,7 +52,7 @@ def rows() -> dict[str, tuple[str, dict]]:
     out["fast tier (no lever)"] = ("fast.toml", NO_LEVER)
     out["fast tier, all levers"] = ("fast.toml", ALL)
     out["fast tier as shipped"] = ("fast.toml", {})
-    out["fast tier, squeeze 6 deg"] = ("fast.toml", {"control.catch_squeeze_deg": 6.0})
+    out["fast tier, squeeze 5 deg"] = ("fast.toml", {"control.catch_squeeze_deg": 5.0})
     return out
 
 
