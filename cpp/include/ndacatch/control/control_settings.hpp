@@ -40,8 +40,8 @@ struct ControlSettings {
   double catch_impedance_delay = 0.0;  // s
   // With the soft catch (where the impedance applies): how far past
   // theta_goal joints 2 and 3 squeeze (deg; 0: squeeze_deg). A soft loop
-  // driven 10 deg into the ball makes the fingers jitter and walk it out of
-  // the grasp over a second (docs/catching.md).
+  // driven 10 deg into the ball walks it out of the grasp over a second
+  // (docs/catching.md).
   double catch_squeeze_deg = 0.0;
   bool catch_impedance_in_predictive = false;
 };
