@@ -8,9 +8,9 @@ pair): the C++ trial alone (run_trial's ticks per second over seeds 100-102: the
 cameras off where the controller reads them no more), CatchEnv driven by ScriptedCatcher over
 the same seeds (the same ticks, plus the env's and the policy's Python; with the cameras on
 every tick, vision='always', and with the default, 'until_hold'), CatchEnv stepped from a Python
-loop with a fixed action (its own trajectories: mid-range targets, where a joint chatters
-so that the hand is re-rendered on every tick, and the plan's open standby pose, where it
-rests; the first also through gymnasium.make's wrappers), and CatchVectorEnv
+loop with a fixed action (its own trajectories: mid-range targets, a pose the hand moves to
+first, and the plan's open standby pose, where it rests from the start; the first also
+through gymnasium.make's wrappers), and CatchVectorEnv
 stepped with 1 and 2 threads (env steps per second = num_envs x steps per second, over
 --vector-steps steps: two episodes of every sub-env, as the cost of a tick changes along a
 trial). Episodes restart as they end, so every figure includes the resets. Each figure is given
@@ -62,7 +62,7 @@ def stage_medians(scenario, seed: int) -> dict:
 
 
 def mid_range(space) -> np.ndarray:
-    """The middle of a Box (for the hand: a pose it never rests in, a joint chatters at ~3 rad/s)."""
+    """The middle of a Box (for the hand: every joint mid-range, away from the plan's poses)."""
     return space.low * 0.5 + space.high * 0.5
 
 
