@@ -44,9 +44,9 @@ namespace {
 // G = e / h - v / 2, n the smallest with a h n (n + 1) / 2 >= G. Where no
 // such w is reachable (the target moved inside the braking distance) it
 // brakes at a and comes back: it never passes a target it can stop on.
-// The continuous rule sqrt(2 a e) does not stop on the 1 ms grid: it passes
-// the target at more than a dt and dithers around it for ever (a 6-tick
-// cycle at 3 rad/s with the fingers' 3000 rad/s^2).
+// The continuous rule sqrt(2 a e) does not stop on the 1 ms grid: from some
+// moves it passes the target at more than a dt and cycles around it for
+// ever (a 6-tick cycle at 3 rad/s with the fingers' 3000 rad/s^2).
 double strict_velocity(double e, double v, double a, double v_max, double h) {
   const double s = e > 0 || (e == 0 && v < 0) ? 1.0 : -1.0;  // toward the target
   const double E = s * e, u = s * v, ah = a * h;

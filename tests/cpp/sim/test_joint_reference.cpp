@@ -1,6 +1,6 @@
 // The servo references' profile generator (sim/actuator.hpp), against the
 // continuous time-optimal profile: a strict reference (the motor-driven
-// joints') stops exactly on its target within a tick of the continuous
+// joints') stops exactly on its target within two ticks of the continuous
 // profile's time, never changes its velocity by more than a_max dt, never
 // passes a target it started toward from rest, and then rests (no cycle
 // around the target).
@@ -41,7 +41,7 @@ TEST(JointReference, StrictStopsOnTheTargetAsFastAsTheContinuousProfile) {
     JointReference r = one_joint(v_max, a_max, true);
     r.set_target(Eigen::VectorXd::Constant(1, d));
     int ticks = 0;
-    double v = 0, peak = 0;
+    double v = 0;
     while (!(r.position()(0) == d && r.velocity()(0) == 0.0) && ticks < 100000) {
       r.step(kDt);
       ++ticks;
@@ -49,7 +49,6 @@ TEST(JointReference, StrictStopsOnTheTargetAsFastAsTheContinuousProfile) {
       EXPECT_LE(std::abs(r.velocity()(0)), v_max * (1 + 1e-12)) << "velocity limit, move " << k;
       EXPECT_LE(r.position()(0), d) << "passed the target, move " << k;
       v = r.velocity()(0);
-      peak = std::max(peak, v);
     }
     ASSERT_EQ(r.position()(0), d) << "move " << k << ": d " << d << " v_max " << v_max << " a_max " << a_max;
     // The grid costs at most the rounding up to whole ticks at each end of the move.
