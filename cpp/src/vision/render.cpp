@@ -363,42 +363,82 @@ bool vector_paths_available() {
 bool vector_paths_available() { return false; }
 #endif
 
-// cast() for a sphere, four pixels at a time where the CPU allows.
-void cast_sphere(const Rect& rect, Target& tg, const std::vector<double>& xs, const std::vector<double>& ys,
-                 const std::array<float, 3>& col, int id, const Shade& sh, const SphereSpan& span,
-                 const SphereRay& ray) {
+// cast() for a sphere, four pixels at a time where the CPU allows: the rays
+// of `rect` against the depths `depth` (a width-wide image), write(j, i, t,
+// s) for every pixel (row j, column i) whose ray meets the sphere in front.
+template <class Write>
+void cast_sphere(const Rect& rect, int width, const float* depth, const std::vector<double>& xs,
+                 const std::vector<double>& ys, const Shade& sh, const SphereSpan& span, const SphereRay& ray,
+                 Write&& write) {
   if (rect.empty()) return;
-  const int C = sh.channels;
   const bool quads = vector_paths_available();
   for (int j = rect.y0; j < rect.y1; ++j) {
     int i0 = rect.x0, i1 = rect.x1;
     if (!span(ys[j], i0, i1)) continue;
-    const std::size_t row = static_cast<std::size_t>(j) * tg.width;
+    const std::size_t row = static_cast<std::size_t>(j) * width;
     int i = i0;
 #if defined(NDACATCH_RENDER_AVX2)
     for (; quads && i + 4 <= i1; i += 4) {
       double t[4];
       float s[4];
-      const int mask = sphere_quad(ray, sh, xs.data() + i, ys[j], tg.depth + row + i, t, s);
+      const int mask = sphere_quad(ray, sh, xs.data() + i, ys[j], depth + row + i, t, s);
       for (int l = 0; l < 4; ++l)
-        if (mask & (1 << l)) write_pixel(tg, row + i + l, t[l], s[l], col, id, C);
+        if (mask & (1 << l)) write(j, i + l, t[l], s[l]);
     }
 #endif
     for (; i < i1; ++i) {
       double t;
       float s;
-      if (ray.hit(xs[i], ys[j], static_cast<double>(tg.depth[row + i]), sh, t, s)) write_pixel(tg, row + i, t, s, col, id, C);
+      if (ray.hit(xs[i], ys[j], static_cast<double>(depth[row + i]), sh, t, s)) write(j, i, t, s);
     }
   }
+}
+
+// The camera-frame ray of a sphere; false: the camera is inside it (nothing sensible to draw).
+bool sphere_ray(const Camera& cam, const Eigen::Vector3d& center_w, double radius, SphereRay& ray, Eigen::Vector3d& c) {
+  c = cam.world_to_camera() * center_w;
+  if (c.squaredNorm() <= radius * radius) return false;
+  ray = SphereRay{c, c.squaredNorm() - radius * radius, 1.0 / radius};
+  return true;
 }
 
 void draw_sphere(const Camera& cam, const Eigen::Vector3d& center_w, double radius, const Eigen::Vector3d& rgb,
                  int id, const Rect& rect, Target& tg, const std::vector<double>& xs, const std::vector<double>& ys,
                  const Shade& sh) {
-  const Eigen::Vector3d c = cam.world_to_camera() * center_w;
-  if (c.squaredNorm() <= radius * radius) return;  // camera inside the sphere: nothing sensible to draw
-  const SphereRay ray{c, c.squaredNorm() - radius * radius, 1.0 / radius};
-  cast_sphere(rect, tg, xs, ys, surface_color(rgb, sh.channels), id, sh, SphereSpan(c, radius, cam), ray);
+  SphereRay ray;
+  Eigen::Vector3d c;
+  if (!sphere_ray(cam, center_w, radius, ray, c)) return;
+  const std::array<float, 3> col = surface_color(rgb, sh.channels);
+  const int C = sh.channels;
+  cast_sphere(rect, tg.width, tg.depth, xs, ys, sh, SphereSpan(c, radius, cam), ray,
+              [&](int j, int i, double t, float s) {
+                write_pixel(tg, static_cast<std::size_t>(j) * tg.width + i, t, s, col, id, C);
+              });
+}
+
+// One sub-frame of a moving sphere in front of the static layer alone (no
+// other dynamic primitive): where its rays meet it before the layer's depth,
+// the sphere's value less the layer's is added to `sum` (the rectangle u's
+// pixels, C to a pixel), which holds the sub-frames' sum; elsewhere the
+// sub-frame shows the layer, which the sum starts with. The same values as
+// drawing the sub-frame over the layer and adding it up.
+void add_sphere_subframe(const Camera& cam, const Sphere& p, const Eigen::Vector3d& center_w, const Rect& rect,
+                         const Rect& u, const std::uint8_t* layer_image, const float* layer_depth, std::uint16_t* sum,
+                         std::int32_t* ids, const std::vector<double>& xs, const std::vector<double>& ys,
+                         const Shade& sh) {
+  SphereRay ray;
+  Eigen::Vector3d c;
+  if (!sphere_ray(cam, center_w, p.radius, ray, c)) return;
+  const std::array<float, 3> col = surface_color(p.color, sh.channels);
+  const int C = sh.channels, W = cam.width();
+  const std::size_t rw = static_cast<std::size_t>(u.w()) * C;
+  cast_sphere(rect, W, layer_depth, xs, ys, sh, SphereSpan(c, p.radius, cam), ray,
+              [&](int j, int i, double, float s) {
+                const std::size_t k = static_cast<std::size_t>(j) * W + i;
+                std::uint16_t* o = sum + static_cast<std::size_t>(j - u.y0) * rw + static_cast<std::size_t>(i - u.x0) * C;
+                for (int ch = 0; ch < C; ++ch) o[ch] = static_cast<std::uint16_t>(o[ch] + to_u8(col[ch] * s) - layer_image[k * C + ch]);
+                if (ids) ids[k] = p.id;
+              });
 }
 
 void draw_capsule(const Camera& cam, const Capsule& cap, const Rect& rect, Target& tg,
@@ -737,6 +777,21 @@ void check_options(std::size_t out_size, std::size_t image_size, const std::uint
     throw std::invalid_argument("subframes must be in [1, 64]");
 }
 
+// The scene's only dynamic primitive when that is one sphere, else nullptr.
+const Sphere* lone_dynamic_sphere(const Scene& scene) {
+  const auto dynamic = [](const auto& p) { return p.dynamic; };
+  if (std::any_of(scene.capsules.begin(), scene.capsules.end(), dynamic) ||
+      std::any_of(scene.boxes.begin(), scene.boxes.end(), dynamic))
+    return nullptr;
+  const Sphere* lone = nullptr;
+  for (const auto& p : scene.spheres)
+    if (p.dynamic) {
+      if (lone) return nullptr;
+      lone = &p;
+    }
+  return lone;
+}
+
 bool any_dynamic(const Scene& scene) {
   const auto dynamic = [](const auto& p) { return p.dynamic; };
   return std::any_of(scene.spheres.begin(), scene.spheres.end(), dynamic) ||
@@ -953,18 +1008,36 @@ void Renderer::draw_dynamic_blurred(const Scene& scene, const Layer& layer, std:
   const int C = camera_.channels(), W = camera_.width(), S = opt.subframes;
   const Shade sh{(camera_.world_to_camera().linear() * scene.light_direction).normalized(), scene.ambient, C};
   const std::size_t rw = static_cast<std::size_t>(u.w()) * C;
-  blur_sum_.assign(rw * u.h(), 0);
-  work_dirty_.push_back(u);
-  for (int s = 0; s < S; ++s) {
-    if (s > 0) {
-      copy_rect(u, W, C, layer.image.data(), out);
-      copy_rect(u, W, 1, layer.depth.data(), work_depth_.data());
+  // The ball alone in front of a resting hand: its sub-frames summed over the layer.
+  const Sphere* lone = detail::lone_sphere_blur() ? lone_dynamic_sphere(scene) : nullptr;
+  if (lone) {
+    blur_sum_.resize(rw * u.h());
+    for (int j = u.y0; j < u.y1; ++j) {
+      const std::uint8_t* l = layer.image.data() + (static_cast<std::size_t>(j) * W + u.x0) * C;
+      std::uint16_t* sum = blur_sum_.data() + static_cast<std::size_t>(j - u.y0) * rw;
+      for (std::size_t k = 0; k < rw; ++k) sum[k] = static_cast<std::uint16_t>(S * l[k]);
     }
-    Target tg{W, C, work_depth_.data(), out, opt.ids && s == S / 2 ? opt.ids : nullptr};
+  } else {
+    blur_sum_.assign(rw * u.h(), 0);
+    work_dirty_.push_back(u);
+  }
+  for (int s = 0; s < S; ++s) {
+    std::int32_t* ids = opt.ids && s == S / 2 ? opt.ids : nullptr;
     const double dt = opt.exposure * ((s + 0.5) / S - 0.5);
     const bool area = opt.pixel_area;
     const auto& xs = area ? sample_points(xs_, radical_inverse(s + 1, 2) - 0.5, camera_.fx(), xs_sample_) : xs_;
     const auto& ys = area ? sample_points(ys_, radical_inverse(s + 1, 3) - 0.5, camera_.fy(), ys_sample_) : ys_;
+    if (lone) {
+      const Eigen::Vector3d c = lone->center + dt * lone->velocity;
+      add_sphere_subframe(camera_, *lone, c, intersect(sphere_rect(camera_, c, lone->radius), u), u,
+                          layer.image.data(), layer.depth.data(), blur_sum_.data(), ids, xs, ys, sh);
+      continue;
+    }
+    if (s > 0) {
+      copy_rect(u, W, C, layer.image.data(), out);
+      copy_rect(u, W, 1, layer.depth.data(), work_depth_.data());
+    }
+    Target tg{W, C, work_depth_.data(), out, ids};
     for (const auto& p : scene.boxes)
       if (p.dynamic) draw_box(camera_, p, intersect(box_rect(camera_, p), u), tg, xs, ys, sh);
     for (const auto& p : scene.capsules)
@@ -991,10 +1064,12 @@ void Renderer::draw_dynamic_blurred(const Scene& scene, const Layer& layer, std:
 
 namespace detail {
 namespace {
-std::atomic<bool> vector_raycast_on{true};
+std::atomic<bool> vector_raycast_on{true}, lone_sphere_blur_on{true};
 }
 bool vector_raycast() { return vector_raycast_on.load(std::memory_order_relaxed); }
 void set_vector_raycast(bool on) { vector_raycast_on.store(on, std::memory_order_relaxed); }
+bool lone_sphere_blur() { return lone_sphere_blur_on.load(std::memory_order_relaxed); }
+void set_lone_sphere_blur(bool on) { lone_sphere_blur_on.store(on, std::memory_order_relaxed); }
 }  // namespace detail
 
 void render(const Camera& camera, const Scene& scene, std::uint8_t* out, std::size_t out_size,

@@ -216,6 +216,12 @@ namespace detail {
 // tests compare them by switching it off.
 bool vector_raycast();
 void set_vector_raycast(bool on);
+// Whether the blur of a lone moving sphere (no other dynamic primitive) adds
+// each sub-frame's sphere pixels, less the static layer's, to the layer's sum
+// (on by default) instead of drawing every sub-frame whole. Both give the
+// same pixels bit for bit; tests compare them by switching it off.
+bool lone_sphere_blur();
+void set_lone_sphere_blur(bool on);
 }  // namespace detail
 
 }  // namespace ndacatch
