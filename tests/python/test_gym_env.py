@@ -112,7 +112,8 @@ def test_the_cameras_stop_for_the_hold_and_nothing_else_changes(mode):
         np.testing.assert_array_equal(obs[:, K:], ref[:, K:])  # the same joint trajectory throughout
         np.testing.assert_array_equal(obs[hold, 1:K], 0.0)  # no ball seen, no prediction
         seen_in_hold.append(ref[hold, 1].sum())
-    assert sum(seen_in_hold) > 10  # the cameras left on see the ball in the hold: the choice is a real one
+    # The cameras left on see the ball in the hold (24 ticks in predictive mode): the choice is a real one.
+    assert sum(seen_in_hold) > 10
     with pytest.raises(ValueError, match="vision must be"):
         CatchEnv(vision="sometimes")
     with pytest.raises(ValueError, match="needs vision='always'"):

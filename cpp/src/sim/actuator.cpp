@@ -44,13 +44,11 @@ namespace {
 // G = e / h - v / 2, n the smallest with a h n (n + 1) / 2 >= G. Where no
 // such w is reachable (the target moved inside the braking distance) it
 // brakes at a and comes back: it never passes a target it can stop on.
-// The continuous rule sqrt(2 a e) does not stop on the 1 ms grid: from some
-// moves it passes the target at more than a dt and cycles around it for
-// ever (a 6-tick cycle at 3 rad/s with the fingers' 3000 rad/s^2).
 double strict_velocity(double e, double v, double a, double v_max, double h) {
   const double s = e > 0 || (e == 0 && v < 0) ? 1.0 : -1.0;  // toward the target
   const double E = s * e, u = s * v, ah = a * h;
-  const double lo = std::max(u - ah, -v_max), hi = std::min(u + ah, v_max);
+  // Reachable this tick: within a h of u, and within v_max where that is (above it: back by a h).
+  const double lo = std::min(std::max(u - ah, -v_max), u + ah), hi = std::max(std::min(u + ah, v_max), u - ah);
   double G = E / h - 0.5 * u;  // what is left for the braking, in velocity units
   if (G < 0 && G > -1e-9 * ah) G = 0;  // on the profile, to rounding
   if (G < 0) return s * lo;            // it cannot stop on the target: brake, pass, come back
@@ -58,11 +56,12 @@ double strict_velocity(double e, double v, double a, double v_max, double h) {
   while (n > 1 && ah * 0.5 * (n - 1) * n >= G) n -= 1;  // the square root's rounding
   while (ah * 0.5 * n * (n + 1) < G) n += 1;
   const double w = (G + ah * 0.5 * n * (n - 1)) / n;
-  return s * std::clamp(w, lo, std::max(lo, hi));
+  return s * std::clamp(w, lo, hi);
 }
 }  // namespace
 
 void JointReference::step(double dt) {
+  if (!(dt > 0)) throw std::invalid_argument("JointReference::step: dt must be > 0");
   for (Eigen::Index i = 0; i < q_.size(); ++i) {
     const double e = target_(i) - q_(i), a = a_max_(i);
     if (strict_) {

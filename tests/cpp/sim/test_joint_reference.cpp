@@ -35,9 +35,9 @@ double continuous_time(double d, double v_max, double a_max) {
 
 TEST(JointReference, StrictStopsOnTheTargetAsFastAsTheContinuousProfile) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> dist(1e-4, 3.0), vmax(0.5, 40.0), amax(100.0, 5000.0);
+  std::uniform_real_distribution<double> dist(1e-4, 3.0), vmax(0.5, 40.0), amax(40.0, 5000.0);
   for (int k = 0; k < 200; ++k) {
-    const double d = dist(rng), v_max = vmax(rng), a_max = amax(rng);
+    const double d = (k % 2 ? -1 : 1) * dist(rng), v_max = vmax(rng), a_max = amax(rng);  // both ways
     JointReference r = one_joint(v_max, a_max, true);
     r.set_target(Eigen::VectorXd::Constant(1, d));
     int ticks = 0;
@@ -47,13 +47,13 @@ TEST(JointReference, StrictStopsOnTheTargetAsFastAsTheContinuousProfile) {
       ++ticks;
       EXPECT_LE(std::abs(r.velocity()(0) - v), a_max * kDt * (1 + 1e-12)) << "acceleration limit, move " << k;
       EXPECT_LE(std::abs(r.velocity()(0)), v_max * (1 + 1e-12)) << "velocity limit, move " << k;
-      EXPECT_LE(r.position()(0), d) << "passed the target, move " << k;
+      EXPECT_LE(r.position()(0) * (d > 0 ? 1 : -1), std::abs(d)) << "passed the target, move " << k;
       v = r.velocity()(0);
     }
     ASSERT_EQ(r.position()(0), d) << "move " << k << ": d " << d << " v_max " << v_max << " a_max " << a_max;
     // The grid costs at most the rounding up to whole ticks at each end of the move.
-    EXPECT_LE(ticks * kDt, continuous_time(d, v_max, a_max) + 2.0 * kDt) << "move " << k;
-    EXPECT_GE(ticks * kDt, continuous_time(d, v_max, a_max) - kDt) << "move " << k;
+    EXPECT_LE(ticks * kDt, continuous_time(std::abs(d), v_max, a_max) + 2.0 * kDt) << "move " << k;
+    EXPECT_GE(ticks * kDt, continuous_time(std::abs(d), v_max, a_max) - kDt) << "move " << k;
     // At rest on it afterwards.
     for (int t = 0; t < 50; ++t) r.step(kDt);
     EXPECT_EQ(r.position()(0), d);
@@ -93,9 +93,11 @@ TEST(JointReference, StrictSettlesAfterATargetMovedUnderIt) {
 
 TEST(JointReference, TheContinuousRuleDithersOnTheGridTheStrictOneDoesNot) {
   // Why the strict rule plans on the grid: sqrt(2 a e) toward the target,
-  // held to a dt per tick and allowed only to land within a dt, crosses the
-  // target faster than that and cycles around it for ever. A second method:
-  // that rule written out here, against the class.
+  // held to a dt per tick and allowed only to land within a dt (the strict
+  // rule before this one, written out here), crosses the target faster than
+  // that and cycles around it for ever: the first half documents that
+  // premise (a 6-tick cycle at 3 rad/s here; 3.2 rad/s in the hand's
+  // joint 3), the second checks the class against it.
   const double a = 3000.0, v_max = 40.0, d = 0.77;  // one of the moves it does not stop from (0.3 it does)
   double q = 0, v = 0, late_speed = 0;
   for (int t = 0; t < 1000; ++t) {
@@ -124,10 +126,23 @@ TEST(JointReference, TheContinuousRuleDithersOnTheGridTheStrictOneDoesNot) {
 
 TEST(JointReference, LenientLandsOnAPassedTarget) {
   // The ideal world's reference (no motors) lands on a target it would pass,
-  // velocity and all.
-  JointReference r = one_joint(40.0, 3000.0, false);
-  r.set_target(Eigen::VectorXd::Constant(1, 0.3));
-  for (int t = 0; t < 1000; ++t) r.step(kDt);
-  EXPECT_EQ(r.position()(0), 0.3);
+  // velocity and all: its last step drops more than a dt of speed.
+  const double a = 3000.0;
+  JointReference r = one_joint(40.0, a, false);
+  r.set_target(Eigen::VectorXd::Constant(1, 0.77));
+  double v = 0, largest_drop = 0;
+  for (int t = 0; t < 1000; ++t) {
+    r.step(kDt);
+    largest_drop = std::max(largest_drop, v - r.velocity()(0));
+    v = r.velocity()(0);
+  }
+  EXPECT_EQ(r.position()(0), 0.77);
   EXPECT_EQ(r.velocity()(0), 0.0);
+  EXPECT_GT(largest_drop, a * kDt * 1.01);
+}
+
+TEST(JointReference, AStepNeedsAPositiveTick) {
+  JointReference r = one_joint(40.0, 3000.0, true);
+  EXPECT_THROW(r.step(0.0), std::invalid_argument);
+  EXPECT_THROW(r.step(NAN), std::invalid_argument);
 }

@@ -18,8 +18,8 @@ using Eigen::Vector3d;
 namespace {
 
 // A table, a finger-like capsule and a static ball, all in the static layer,
-// and the ball of frame k flying across them (behind the capsule, in front of
-// the table).
+// and the ball of frame k flying across them: behind the capsule (nearer the
+// camera, at y = -1 looking along +y) around frame 6, in front of the table.
 Scene scene(int k) {
   Scene s;
   Box table;
@@ -28,8 +28,8 @@ Scene scene(int k) {
   table.color = Vector3d(90, 60, 30);
   s.boxes.push_back(table);
   Capsule finger;
-  finger.a = Vector3d(0.12, -0.02, -0.06);
-  finger.b = Vector3d(0.12, 0.02, 0.02);
+  finger.a = Vector3d(0.17, -0.06, -0.08);
+  finger.b = Vector3d(0.17, -0.06, 0.01);
   finger.radius = 0.009;
   finger.color = Vector3d(180, 180, 190);
   finger.id = 7;
@@ -56,7 +56,8 @@ struct Frame {
   std::vector<std::int32_t> ids;
 };
 
-std::vector<Frame> frames(const Camera& cam, bool sums, double noise, bool area, bool window) {
+std::vector<Frame> frames(const Camera& cam, bool sums, double noise, bool area, bool window,
+                          double exposure = 1e-3) {
   detail::set_lone_sphere_blur(sums);
   std::mt19937_64 rng(11);
   Renderer r(cam);
@@ -68,7 +69,7 @@ std::vector<Frame> frames(const Camera& cam, bool sums, double noise, bool area,
     o.noise_std = noise;
     o.noise_model = NoiseModel::Independent;
     o.rng = &rng;
-    o.exposure = 1e-3;
+    o.exposure = exposure;
     o.subframes = 8;
     o.pixel_area = area;
     o.ids = f.ids.data();
@@ -101,20 +102,21 @@ TEST(RenderBlurSums, ALoneBallSummedOverTheLayerGivesTheSubframesPixels) {
 TEST(RenderBlurSums, TheBallIsDrawnBlurredAndHiddenWhereTheFingerIsInFront) {
   // The comparison above is between images of a blurred ball, partly hidden.
   const Camera cam = Camera::high_speed_default(256, 256);
-  const auto f = frames(cam, true, 0.0, true, false);
-  std::size_t ball = 0, finger = 0;
-  for (auto id : f[6].ids) {
-    ball += id == 1;
-    finger += id == 7;
-  }
-  EXPECT_GT(ball, 100u);
-  EXPECT_GT(finger, 20u);
-  std::size_t levels = 0;  // blurred edges: gray levels strictly between the ball's and the background's
-  std::vector<bool> seen(256, false);
-  for (std::size_t k = 0; k < f[6].image.size(); ++k)
-    if (f[6].ids[k] == 1 && !seen[f[6].image[k]]) {
-      seen[f[6].image[k]] = true;
-      ++levels;
+  const auto blurred = frames(cam, true, 0.0, true, false), sharp = frames(cam, true, 0.0, false, false, 0.0);
+  const Frame& f = blurred[6];
+  const int W = cam.width();
+  int rows_split = 0;  // rows where the ball shows on both sides of the finger
+  for (int j = 0; j < cam.height(); ++j) {
+    int first_ball = -1, last_ball = -1, finger = -1;
+    for (int i = 0; i < W; ++i) {
+      const std::int32_t id = f.ids[static_cast<std::size_t>(j) * W + i];
+      if (id == 1) last_ball = i, first_ball = first_ball < 0 ? i : first_ball;
+      if (id == 7 && first_ball >= 0) finger = i;
     }
-  EXPECT_GT(levels, 10u);
+    rows_split += finger > first_ball && finger < last_ball;
+  }
+  EXPECT_GT(rows_split, 10);
+  std::size_t blur = 0;  // pixels the exposure changes
+  for (std::size_t k = 0; k < f.image.size(); ++k) blur += f.image[k] != sharp[6].image[k];
+  EXPECT_GT(blur, 100u);
 }

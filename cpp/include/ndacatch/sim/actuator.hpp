@@ -9,10 +9,11 @@
 
 namespace ndacatch {
 
-// Online time-optimal reference: each tick the reference velocity moves by at
-// most a_max * dt toward sign(e) * min(v_max, sqrt(2 a_max |e|)), e the
-// distance left to the target, so the reference arrives without overshoot
-// (a trapezoidal profile for a step). Targets are clamped to [lower, upper].
+// Online time-optimal reference: a trapezoidal profile for a step, within
+// v_max and a_max, toward the target (clamped to [lower, upper]). Lenient
+// (the default): the velocity moves by at most a_max * dt toward sign(e) *
+// min(v_max, sqrt(2 a_max |e|)), e the distance left, and lands on a target
+// it would pass. Strict (set_strict): planned on the tick grid, below.
 class JointReference {
  public:
   JointReference() = default;
