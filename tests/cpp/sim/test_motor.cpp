@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "ndacatch/sim/motor.hpp"
 #include "ndacatch/sim/world.hpp"
@@ -114,6 +115,32 @@ TEST(SeedFigures, NoJointChattersInAClosingStep) {
   std::printf("fast sign flips of a joint's speed in a full closing step: %d without motors, %d with\n", ideal, motors);
   EXPECT_GT(ideal, 10);
   EXPECT_EQ(motors, 0);
+}
+
+// The drives' profile generator stops on the tick grid: a motor-driven hand
+// sent from anywhere in its range to mid-range targets comes to rest on them.
+// (Its continuous braking rule left a joint 3 cycling at 3.2 rad/s from
+// three of these eight starts.)
+TEST(SeedFigures, TheDrivenHandComesToRestOnItsTargets) {
+  std::mt19937 rng(0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Eigen::MatrixX2d L = nda().joint_limits();
+  const Eigen::VectorXd mid = (L.col(0) + L.col(1)) / 2;
+  for (int start = 0; start < 8; ++start) {
+    WorldOptions o = hand_only(true);
+    o.q_initial = L.col(0);
+    for (int j = 0; j < nda().n_joints(); ++j) o.q_initial(j) += unit(rng) * (L(j, 1) - L(j, 0));
+    World w(nda(), o);
+    w.set_joint_targets(mid);
+    w.step(800);
+    double fastest = 0;
+    for (int i = 0; i < 200; ++i) {
+      w.step();
+      fastest = std::max(fastest, w.qd().cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(fastest, 1e-6) << "start " << start;
+    EXPECT_LT((w.q() - mid).cwiseAbs().maxCoeff(), 1e-3) << "start " << start;
+  }
 }
 
 namespace {
