@@ -11,6 +11,7 @@
 
 #include "ndacatch/vision/camera.hpp"
 #include "ndacatch/vision/render.hpp"
+#include "rendered_frames.hpp"
 
 using namespace ndacatch;
 using Eigen::Vector3d;
@@ -51,32 +52,20 @@ Scene scene(int k) {
   return s;
 }
 
-struct Frame {
-  std::vector<std::uint8_t> image;
-  std::vector<std::int32_t> ids;
-};
-
-std::vector<Frame> frames(const Camera& cam, bool sums, double noise, bool area, bool window,
-                          double exposure = 1e-3) {
+std::vector<test::Frame> frames(const Camera& cam, bool sums, double noise, bool area, bool window,
+                                double exposure = 1e-3) {
   detail::set_lone_sphere_blur(sums);
-  std::mt19937_64 rng(11);
-  Renderer r(cam);
-  std::vector<Frame> out;
-  for (int k = 0; k < 14; ++k) {
-    Frame f{std::vector<std::uint8_t>(static_cast<std::size_t>(cam.width()) * cam.height() * cam.channels(), 3),
-            std::vector<std::int32_t>(static_cast<std::size_t>(cam.width()) * cam.height(), -7)};
+  auto out = test::rendered_frames(cam, 14, 11, scene, [&](int k, test::Frame& f) {
     RenderOptions o;
     o.noise_std = noise;
     o.noise_model = NoiseModel::Independent;
-    o.rng = &rng;
     o.exposure = exposure;
     o.subframes = 8;
     o.pixel_area = area;
     o.ids = f.ids.data();
     if (window) o.window = PixelRect{20 + 5 * k, 30, 110 + 5 * k, 100};
-    r.render(scene(k), f.image.data(), f.image.size(), o);
-    out.push_back(std::move(f));
-  }
+    return o;
+  });
   detail::set_lone_sphere_blur(true);
   return out;
 }
@@ -103,7 +92,7 @@ TEST(RenderBlurSums, TheBallIsDrawnBlurredAndHiddenWhereTheFingerIsInFront) {
   // The comparison above is between images of a blurred ball, partly hidden.
   const Camera cam = Camera::high_speed_default(256, 256);
   const auto blurred = frames(cam, true, 0.0, true, false), sharp = frames(cam, true, 0.0, false, false, 0.0);
-  const Frame& f = blurred[6];
+  const test::Frame& f = blurred[6];
   const int W = cam.width();
   int rows_split = 0;  // rows where the ball shows on both sides of the finger
   for (int j = 0; j < cam.height(); ++j) {

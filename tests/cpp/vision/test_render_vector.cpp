@@ -10,6 +10,7 @@
 
 #include "ndacatch/vision/camera.hpp"
 #include "ndacatch/vision/render.hpp"
+#include "rendered_frames.hpp"
 
 using namespace ndacatch;
 using Eigen::Vector3d;
@@ -36,30 +37,18 @@ Scene balls(int k) {
   return s;
 }
 
-struct Frame {
-  std::vector<std::uint8_t> image;
-  std::vector<std::int32_t> ids;
-};
-
-std::vector<Frame> frames(const Camera& cam, bool vector, double noise, double exposure, bool window_ids) {
+std::vector<test::Frame> frames(const Camera& cam, bool vector, double noise, double exposure, bool window_ids) {
   detail::set_vector_raycast(vector);
-  std::mt19937_64 rng(7);
-  Renderer r(cam);
-  std::vector<Frame> out;
-  for (int k = 0; k < 12; ++k) {
-    Frame f{std::vector<std::uint8_t>(static_cast<std::size_t>(cam.width()) * cam.height() * cam.channels()),
-            std::vector<std::int32_t>(static_cast<std::size_t>(cam.width()) * cam.height())};
+  auto out = test::rendered_frames(cam, 12, 7, balls, [&](int, test::Frame& f) {
     RenderOptions o;
     o.noise_std = noise;
     o.noise_model = NoiseModel::Independent;
-    o.rng = &rng;
     o.exposure = exposure;
     o.subframes = 8;
     o.pixel_area = exposure > 0;
     o.ids = window_ids ? f.ids.data() : nullptr;
-    r.render(balls(k), f.image.data(), f.image.size(), o);
-    out.push_back(std::move(f));
-  }
+    return o;
+  });
   detail::set_vector_raycast(true);
   return out;
 }
