@@ -3,8 +3,11 @@
 // rendering the same frames pixel for pixel.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "ndacatch/vision/camera.hpp"
@@ -36,6 +39,33 @@ std::vector<Frame> rendered_frames(const Camera& cam, int n, std::uint64_t seed,
     out.push_back(std::move(f));
   }
   return out;
+}
+
+// A small colour camera close by the ball (a sphere large in the image).
+inline Camera close_colour_camera() {
+  return Camera::look_at(Eigen::Vector3d(0.3, -0.08, 0.0), Eigen::Vector3d(0.2, 0.0, -0.03), Eigen::Vector3d::UnitZ(),
+                         96, 80, 1.2, true);
+}
+
+// The realistic camera's options: independent noise of `noise_std`, a 1 ms
+// exposure (or none) in 8 sub-frames, pixel area or not.
+inline RenderOptions realistic_options(double noise_std, double exposure, bool pixel_area) {
+  RenderOptions o;
+  o.noise_std = noise_std;
+  o.noise_model = NoiseModel::Independent;
+  o.exposure = exposure;
+  o.subframes = 8;
+  o.pixel_area = pixel_area;
+  return o;
+}
+
+// Two renderings of the same frames: the same pixels and ids, frame by frame.
+inline void expect_same_frames(const std::vector<Frame>& a, const std::vector<Frame>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].image, b[k].image) << what << ", frame " << k;
+    EXPECT_EQ(a[k].ids, b[k].ids) << what << ", frame " << k;
+  }
 }
 
 }  // namespace ndacatch::test

@@ -56,12 +56,7 @@ std::vector<test::Frame> frames(const Camera& cam, bool sums, double noise, bool
                                 double exposure = 1e-3) {
   detail::set_lone_sphere_blur(sums);
   auto out = test::rendered_frames(cam, 14, 11, scene, [&](int k, test::Frame& f) {
-    RenderOptions o;
-    o.noise_std = noise;
-    o.noise_model = NoiseModel::Independent;
-    o.exposure = exposure;
-    o.subframes = 8;
-    o.pixel_area = area;
+    RenderOptions o = test::realistic_options(noise, exposure, area);
     o.ids = f.ids.data();
     if (window) o.window = PixelRect{20 + 5 * k, 30, 110 + 5 * k, 100};
     return o;
@@ -74,17 +69,14 @@ std::vector<test::Frame> frames(const Camera& cam, bool sums, double noise, bool
 
 TEST(RenderBlurSums, ALoneBallSummedOverTheLayerGivesTheSubframesPixels) {
   const Camera gray = Camera::high_speed_default(256, 256);
-  const Camera colour = Camera::look_at(Vector3d(0.3, -0.08, 0.0), Vector3d(0.2, 0.0, -0.03), Vector3d::UnitZ(), 96,
-                                        80, 1.2, true);
+  const Camera colour = test::close_colour_camera();
   for (const Camera* cam : {&gray, &colour})
     for (double noise : {0.0, 2.0})
       for (bool area : {false, true})
         for (bool window : {false, true}) {
-          const auto a = frames(*cam, true, noise, area, window), b = frames(*cam, false, noise, area, window);
-          for (std::size_t k = 0; k < a.size(); ++k) {
-            EXPECT_EQ(a[k].image, b[k].image) << "frame " << k << " noise " << noise << " area " << area;
-            EXPECT_EQ(a[k].ids, b[k].ids) << "frame " << k;
-          }
+          test::expect_same_frames(frames(*cam, true, noise, area, window), frames(*cam, false, noise, area, window),
+                                   "noise " + std::to_string(noise) + " area " + std::to_string(area) + " window " +
+                                       std::to_string(window));
         }
 }
 

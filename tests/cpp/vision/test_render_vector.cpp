@@ -40,12 +40,7 @@ Scene balls(int k) {
 std::vector<test::Frame> frames(const Camera& cam, bool vector, double noise, double exposure, bool window_ids) {
   detail::set_vector_raycast(vector);
   auto out = test::rendered_frames(cam, 12, 7, balls, [&](int, test::Frame& f) {
-    RenderOptions o;
-    o.noise_std = noise;
-    o.noise_model = NoiseModel::Independent;
-    o.exposure = exposure;
-    o.subframes = 8;
-    o.pixel_area = exposure > 0;
+    RenderOptions o = test::realistic_options(noise, exposure, exposure > 0);
     o.ids = window_ids ? f.ids.data() : nullptr;
     return o;
   });
@@ -57,17 +52,13 @@ std::vector<test::Frame> frames(const Camera& cam, bool vector, double noise, do
 
 TEST(RenderVector, FourLaneSphereCastsGiveTheScalarPixels) {
   const Camera far = Camera::high_speed_default(256, 256);
-  const Camera near = Camera::look_at(Vector3d(0.3, -0.08, 0.0), Vector3d(0.2, 0.0, -0.03), Vector3d::UnitZ(), 96,
-                                      80, 1.2, true);
+  const Camera near = test::close_colour_camera();
   for (const Camera* cam : {&far, &near})
     for (double noise : {0.0, 2.0})
       for (double exposure : {0.0, 1e-3})
         for (bool ids : {false, true}) {
-          const auto a = frames(*cam, true, noise, exposure, ids), b = frames(*cam, false, noise, exposure, ids);
-          for (std::size_t k = 0; k < a.size(); ++k) {
-            EXPECT_EQ(a[k].image, b[k].image) << "frame " << k << " noise " << noise << " exposure " << exposure;
-            EXPECT_EQ(a[k].ids, b[k].ids) << "frame " << k;
-          }
+          test::expect_same_frames(frames(*cam, true, noise, exposure, ids), frames(*cam, false, noise, exposure, ids),
+                                   "noise " + std::to_string(noise) + " exposure " + std::to_string(exposure));
         }
 }
 
