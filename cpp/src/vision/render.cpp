@@ -359,17 +359,48 @@ bool vector_paths_available() {
   static const bool avx2 = __builtin_cpu_supports("avx2");
   return avx2 && detail::vector_raycast();
 }
+
+// A sub-frame's four gray pixels at `sum` (the lanes of mask): to_u8(col s)
+// less the layer's value added, as the scalar path does lane by lane
+// (cvtps2dq rounds as cvtss2si does, under the same MXCSR mode).
+__attribute__((target("avx2"))) void add_gray_quad(std::uint16_t* sum, const std::uint8_t* layer, const float* s,
+                                                   float col, int mask) {
+  const __m128 v = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_set1_ps(col), _mm_loadu_ps(s)), _mm_setzero_ps()),
+                              _mm_set1_ps(255.0f));
+  std::int32_t layer4;
+  std::memcpy(&layer4, layer, 4);
+  const __m128i delta = _mm_sub_epi32(_mm_cvtps_epi32(v), _mm_cvtepu8_epi32(_mm_cvtsi32_si128(layer4)));
+  const __m128i lanes = _mm_set_epi32(mask & 8 ? -1 : 0, mask & 4 ? -1 : 0, mask & 2 ? -1 : 0, mask & 1 ? -1 : 0);
+  std::uint64_t sum4;
+  std::memcpy(&sum4, sum, 8);
+  const __m128i added = _mm_add_epi32(_mm_cvtepu16_epi32(_mm_cvtsi64_si128(static_cast<long long>(sum4))),
+                                      _mm_and_si128(delta, lanes));
+  const __m128i packed = _mm_shuffle_epi8(added, _mm_setr_epi8(0, 1, 4, 5, 8, 9, 12, 13, -1, -1, -1, -1, -1, -1, -1, -1));
+  sum4 = static_cast<std::uint64_t>(_mm_cvtsi128_si64(packed));
+  std::memcpy(sum, &sum4, 8);
+}
 #else
 bool vector_paths_available() { return false; }
 #endif
 
+// A quad writer that hands each hit lane to write(j, i, t, s).
+template <class Write>
+auto each_lane(Write& write) {
+  return [&write](int j, int i, int mask, const double* t, const float* s) {
+    for (int l = 0; l < 4; ++l)
+      if (mask & (1 << l)) write(j, i + l, t[l], s[l]);
+  };
+}
+
 // cast() for a sphere, four pixels at a time where the CPU allows: the rays
 // of `rect` against the depths `depth` (a width-wide image), write(j, i, t,
-// s) for every pixel (row j, column i) whose ray meets the sphere in front.
-template <class Write>
+// s) for every pixel (row j, column i) whose ray meets the sphere in front,
+// or write_quad(j, i, mask, t, s) for the hits (bits of mask) among the
+// four from column i.
+template <class Write, class WriteQuad>
 void cast_sphere(const Rect& rect, int width, const float* depth, const std::vector<double>& xs,
                  const std::vector<double>& ys, const Shade& sh, const SphereSpan& span, const SphereRay& ray,
-                 Write&& write) {
+                 Write&& write, WriteQuad&& write_quad) {
   if (rect.empty()) return;
   const bool quads = vector_paths_available();
   for (int j = rect.y0; j < rect.y1; ++j) {
@@ -382,8 +413,7 @@ void cast_sphere(const Rect& rect, int width, const float* depth, const std::vec
       double t[4];
       float s[4];
       const int mask = sphere_quad(ray, sh, xs.data() + i, ys[j], depth + row + i, t, s);
-      for (int l = 0; l < 4; ++l)
-        if (mask & (1 << l)) write(j, i + l, t[l], s[l]);
+      if (mask) write_quad(j, i, mask, t, s);
     }
 #endif
     for (; i < i1; ++i) {
@@ -410,10 +440,10 @@ void draw_sphere(const Camera& cam, const Eigen::Vector3d& center_w, double radi
   if (!sphere_ray(cam, center_w, radius, ray, c)) return;
   const std::array<float, 3> col = surface_color(rgb, sh.channels);
   const int C = sh.channels;
-  cast_sphere(rect, tg.width, tg.depth, xs, ys, sh, SphereSpan(c, radius, cam), ray,
-              [&](int j, int i, double t, float s) {
-                write_pixel(tg, static_cast<std::size_t>(j) * tg.width + i, t, s, col, id, C);
-              });
+  const auto write = [&](int j, int i, double t, float s) {
+    write_pixel(tg, static_cast<std::size_t>(j) * tg.width + i, t, s, col, id, C);
+  };
+  cast_sphere(rect, tg.width, tg.depth, xs, ys, sh, SphereSpan(c, radius, cam), ray, write, each_lane(write));
 }
 
 // One sub-frame of a moving sphere in front of the static layer alone (no
@@ -432,13 +462,23 @@ void add_sphere_subframe(const Camera& cam, const Sphere& p, const Eigen::Vector
   const std::array<float, 3> col = surface_color(p.color, sh.channels);
   const int C = sh.channels, W = cam.width();
   const std::size_t rw = static_cast<std::size_t>(u.w()) * C;
-  cast_sphere(rect, W, layer_depth, xs, ys, sh, SphereSpan(c, p.radius, cam), ray,
-              [&](int j, int i, double, float s) {
-                const std::size_t k = static_cast<std::size_t>(j) * W + i;
-                std::uint16_t* o = sum + static_cast<std::size_t>(j - u.y0) * rw + static_cast<std::size_t>(i - u.x0) * C;
-                for (int ch = 0; ch < C; ++ch) o[ch] = static_cast<std::uint16_t>(o[ch] + to_u8(col[ch] * s) - layer_image[k * C + ch]);
-                if (ids) ids[k] = p.id;
-              });
+  const auto at = [&](int j, int i) { return sum + static_cast<std::size_t>(j - u.y0) * rw + static_cast<std::size_t>(i - u.x0) * C; };
+  const auto write = [&](int j, int i, double, float s) {
+    const std::size_t k = static_cast<std::size_t>(j) * W + i;
+    std::uint16_t* o = at(j, i);
+    for (int ch = 0; ch < C; ++ch) o[ch] = static_cast<std::uint16_t>(o[ch] + to_u8(col[ch] * s) - layer_image[k * C + ch]);
+    if (ids) ids[k] = p.id;
+  };
+#if defined(NDACATCH_RENDER_AVX2)
+  if (C == 1 && !ids) {
+    const auto quad = [&](int j, int i, int mask, const double*, const float* s) {
+      add_gray_quad(at(j, i), layer_image + static_cast<std::size_t>(j) * W + i, s, col[0], mask);
+    };
+    cast_sphere(rect, W, layer_depth, xs, ys, sh, SphereSpan(c, p.radius, cam), ray, write, quad);
+    return;
+  }
+#endif
+  cast_sphere(rect, W, layer_depth, xs, ys, sh, SphereSpan(c, p.radius, cam), ray, write, each_lane(write));
 }
 
 void draw_capsule(const Camera& cam, const Capsule& cap, const Rect& rect, Target& tg,
