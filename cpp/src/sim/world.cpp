@@ -265,9 +265,22 @@ void validate(const WorldOptions& o, const std::string& key_prefix) {
 // Explicit PD on coupled fingers rings above about 45 Hz at 1 kHz (measured).
 double max_servo_bandwidth_hz(double dt) { return 0.3 / (2.0 * M_PI * dt); }
 
+// Bullet's pools for contact manifolds and collision algorithms: its default
+// of 4096 each is zeroed on every world's construction (a quarter of it, and
+// ~8 % of an environment's episode in resets); the ball meets at most a dozen
+// colliders, and beyond a pool Bullet allocates from the heap.
+namespace {
+btDefaultCollisionConstructionInfo collision_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 64;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+}  // namespace
+
 // Everything Bullet, owned here and destroyed in reverse order.
 struct World::Bullet {
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{collision_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
