@@ -98,11 +98,14 @@ def rows(ideal: dict, real: dict, settings: list[str]) -> dict[str, dict]:
         if any(get(real, k) is not None for k in keys):
             out[factor + " alone"] = variant(ideal, real, keys, factor)
     out[DEFAULT_ROW] = dict(real)
-    for s in settings:
-        key, raw = s.split("=", 1)
+    for s in settings:  # KEY=VALUE, several joined by '&' for one row
         v = dict(json.loads(json.dumps(real)))
-        put(v, key, json.loads(raw))
-        out[f"default, {key} = {raw}"] = v
+        names = []
+        for item in s.split("&"):
+            key, raw = item.split("=", 1)
+            put(v, key, json.loads(raw))
+            names.append(f"{key} = {raw}")
+        out["default, " + ", ".join(names)] = v
     return out
 
 
@@ -113,7 +116,8 @@ def main(argv=None) -> int:
     p.add_argument("--seed", type=int, default=100000, help="seed of trial 0 (default 100000: untuned)")
     p.add_argument("--modes", default="paper,predictive,arm")
     p.add_argument("--rows", help="row names separated by ';' (default: all)")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a sensitivity row")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a sensitivity row (several keys of one row joined by '&')")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", default="out/ablation")
     p.add_argument("--rates", type=int, default=0, metavar="N",
