@@ -27,7 +27,7 @@ from ndacatch.catching.scenario import SCENARIO_DIR  # noqa: E402
 
 # Each lever: the [control] keys that switch it on (ControlSettings, control_settings.hpp).
 # The shipped files switch the arm's soft catch (impedance and squeeze) on.
-NO_LEVER = {"control.catch_bandwidth_hz": 0.0, "control.catch_squeeze_deg": 0.0}
+NO_LEVER = {"control.catch_bandwidth_hz": 0.0}  # the squeeze of the soft catch goes with it
 LEVERS = {
     "re-planning while closing": {"control.replan_while_closing": True},
     "closing by the arrival's spread (1 sigma)": {"control.close_sigma": 1.0},

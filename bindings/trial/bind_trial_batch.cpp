@@ -13,7 +13,7 @@ void init_trial_batch(py::module_& m) {
                          "ndacatch/trial/trial_batch.hpp); the scenario, hand and plan are kept alive by it.")
       .def(py::init([](const Scenario& sc, const HandModel& hand, const CatchPlan& plan, int size, int threads,
                        bool skip_hold_vision, bool skip_unread_vision) {
-             TrialOptions o = TrialBatch::policy_options();
+             TrialOptions o;
              o.skip_hold_vision = skip_hold_vision;
              o.skip_unread_vision = skip_unread_vision;
              return std::make_unique<TrialBatch>(sc, hand, plan, size, threads, o);

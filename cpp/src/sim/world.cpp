@@ -266,9 +266,10 @@ void validate(const WorldOptions& o, const std::string& key_prefix) {
 double max_servo_bandwidth_hz(double dt) { return 0.3 / (2.0 * M_PI * dt); }
 
 // Bullet's pools for contact manifolds and collision algorithms: its default
-// of 4096 each is zeroed on every world's construction (a quarter of it, and
-// ~8 % of an environment's episode in resets); the ball meets at most a dozen
-// colliders, and beyond a pool Bullet allocates from the heap.
+// of 4096 each is zeroed on every world's construction (half of it: 1.15 ->
+// 0.58 ms). The hand's colliders pair only with the ball (build_colliders),
+// so a world has at most a dozen pairs, and beyond a pool Bullet allocates
+// from the heap.
 namespace {
 btDefaultCollisionConstructionInfo collision_pools() {
   btDefaultCollisionConstructionInfo info;

@@ -5,8 +5,6 @@
 #include <set>
 
 #include "ndacatch/control/manipulation_controller.hpp"
-#include "ndacatch/grasp/grasp_matrix.hpp"
-#include "ndacatch/grasp/manipulability.hpp"
 #include "ndacatch/trial/referee.hpp"
 
 namespace ndacatch {

@@ -819,7 +819,7 @@ void check_options(std::size_t out_size, std::size_t image_size, const std::uint
 
 // The scene's only dynamic primitive when that is one sphere, else nullptr.
 const Sphere* lone_dynamic_sphere(const Scene& scene) {
-  const auto dynamic = [](const auto& p) { return p.dynamic; };
+  const auto dynamic = [](const auto& p) { return p.dynamic; };  // a scan of ~35 primitives a frame
   if (std::any_of(scene.capsules.begin(), scene.capsules.end(), dynamic) ||
       std::any_of(scene.boxes.begin(), scene.boxes.end(), dynamic))
     return nullptr;

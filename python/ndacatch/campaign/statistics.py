@@ -14,10 +14,9 @@ import numpy as np
 
 from ndacatch.campaign.records import SUMMARY, record_mode
 
-
-
 # How the ball met the hand, per trial with a contact (TrialResult), with their units.
 CONTACT_KEYS = {"contact_speed": "m/s", "peak_impact_force": "N", "held_time": "s"}
+
 
 def wilson95(successes: int, n: int) -> tuple[float, float]:
     """Wilson score interval at 95 % (z = 1.959964) for a binomial proportion."""

@@ -17,7 +17,7 @@ from ndacatch import _core
 from ndacatch.catching.scenario import scenario_hand, scenario_plan
 
 GRASPS = ("planned", "primary", "poorest")
-# The measures whose rank correlation with the achieved sigma a campaign reports.
+
 
 def quartile_bins(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Each value's quarter of `values` (0-3, lowest first; a value on an inner edge goes to the

@@ -7,7 +7,6 @@ import numpy as np
 from ndacatch import _core
 from ndacatch._matplotlib import pyplot as _pyplot
 
-PHASES = _core.PHASES  # the controller's phase names, by value
 
 
 def _event_lines(ax, result):
@@ -110,7 +109,7 @@ def plot_snapshots(result, scenario, hand, path, n=6) -> None:
     for a, tt in zip(ax, times):
         i = int(np.clip(np.searchsorted(result.t, tt), 0, len(result.t) - 1))
         a.imshow(_frame(scenario, hand, result, i, cam, presentation=True))
-        a.set_title(f"t = {result.t[i]:.3f} s  ({PHASES[result.phase[i]]})", fontsize=7)
+        a.set_title(f"t = {result.t[i]:.3f} s  ({_core.PHASES[result.phase[i]]})", fontsize=7)
         a.axis("off")
     fig.suptitle("Snapshots (seed 000, Fig. 13), camcorder view", fontsize=9)
     fig.tight_layout()
@@ -135,7 +134,7 @@ def write_camera_gif(result, scenario, hand, path, every=4, noise_std=0.0) -> in
             u, v = cam.project(m[None, :])[0]
             d.line([(u - 6, v), (u + 6, v)], fill=(255, 40, 40))
             d.line([(u, v - 6), (u, v + 6)], fill=(255, 40, 40))
-        d.text((4, 4), f"{result.t[i] * 1e3:5.0f} ms {PHASES[result.phase[i]]}", fill=(255, 255, 0))
+        d.text((4, 4), f"{result.t[i] * 1e3:5.0f} ms {_core.PHASES[result.phase[i]]}", fill=(255, 255, 0))
         frames.append(img)
     frames[0].save(path, save_all=True, append_images=frames[1:], duration=40, loop=0, optimize=False)
     return len(frames)

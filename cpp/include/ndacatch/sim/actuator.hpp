@@ -22,10 +22,9 @@ class JointReference {
   // Strict: the velocity never changes by more than a_max dt in a tick, and
   // the profile is planned on the tick grid so that it stops exactly on the
   // target (a target moved inside its braking distance it passes and comes
-  // back to). The default lands on a target it would pass this tick at once,
-  // velocity and all, which breaks the acceleration limit whenever the target
-  // moves toward the reference (a stage chasing a noisy prediction then
-  // shakes at half the tick rate).
+  // back to). The lenient default's landing breaks the acceleration limit
+  // whenever the target moves toward the reference (a stage chasing a noisy
+  // prediction then shakes at half the tick rate).
   void set_strict(bool strict) { strict_ = strict; }
 
   void reset(const Eigen::VectorXd& q);               // at rest at q
