@@ -235,8 +235,9 @@ struct BlobTracker::Impl {
     return win;
   }
 
+  // The window around the prediction (empty before a first track).
+  cv::Rect window_rect() const { return history == 0 ? cv::Rect() : track_rect(predicted()); }
   // Fast path: threshold + moments in a window around the prediction.
-  BallMeasurement track_window(const Eigen::Vector2d& pred) { return track_in(track_rect(pred)); }
   BallMeasurement track_in(const cv::Rect& win) {
     if (win.empty()) return {};
     return evaluate(window_blob(gray, win, static_cast<int>(std::floor(opt.threshold)), opt.polarity == Polarity::Bright));
@@ -408,7 +409,7 @@ BallMeasurement BlobTracker::update(const std::uint8_t* image, int width, int he
   BallMeasurement m;
   bool tracked = false;
   if (s.history > 0) {
-    m = s.track_window(s.predicted());
+    m = s.track_in(s.window_rect());
     tracked = m.found;
   }
   if (!m.found) {
@@ -422,16 +423,15 @@ BallMeasurement BlobTracker::update(const std::uint8_t* image, int width, int he
 }
 
 PixelRect BlobTracker::window() const {
-  const Impl& s = *impl_;
-  if (s.history == 0) return {};
-  const cv::Rect r = s.track_rect(s.predicted());
+  const cv::Rect r = impl_->window_rect();
+  if (r.empty()) return {};
   return {r.x, r.y, r.x + r.width, r.y + r.height};
 }
 
 std::optional<BallMeasurement> BlobTracker::update_window(const std::uint8_t* image, int width, int height) {
   Impl& s = *impl_;
   check_image(s.camera, image, width, height);
-  const cv::Rect win = s.history == 0 ? cv::Rect() : s.track_rect(s.predicted());
+  const cv::Rect win = s.window_rect();
   if (win.empty()) throw std::invalid_argument("update_window: the tracker has no window (it must search the whole frame)");
   s.gray = cv::Mat(height, width, CV_8UC1, const_cast<std::uint8_t*>(image));
   BallMeasurement m = s.track_in(win);
