@@ -112,6 +112,13 @@ struct Drives {
 // without a collider (the arm's carriages): Bullet files a constraint under
 // its link's collider's island and drops it when there is none, so the row
 // takes the island of the first collider of its multibody (one island).
+//
+// Its solver row acts on its own joint only. Bullet's motor names the same
+// multibody as its second body, whose Jacobian is all zeros, and still
+// computes that body's response to it (a pass over every link) and dots and
+// updates it in every iteration: half of what a motor row costs. The row is
+// filled here without it (fillMultiBodyConstraint's first-body arithmetic, in
+// its order), so the solve is the same up to the sign of zero terms.
 class DriveRow : public btMultiBodyJointMotor {
  public:
   using btMultiBodyJointMotor::btMultiBodyJointMotor;
@@ -122,6 +129,76 @@ class DriveRow : public btMultiBodyJointMotor {
     return -1;
   }
   int getIslandIdB() const override { return getIslandIdA(); }
+
+  // btMultiBodyJointMotor::createConstraintRows with the one-body fill (revolute and prismatic joints).
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    if (m_numDofsFinalized != m_jacSizeBoth || m_maxAppliedImpulse == 0) return;
+    const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
+    const btScalar q = m_bodyA->getJointPosMultiDof(m_linkA)[0], v = m_bodyA->getJointVelMultiDof(m_linkA)[0];
+    const btScalar stabilisation = m_erp * (m_desiredPosition - q) / info.m_timeStep;
+    const btScalar rhs = std::clamp(m_kp * stabilisation + v + m_kd * (m_desiredVelocity - v), -m_rhsClamp, m_rhsClamp);
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    fill_own_joint(row, data, info, rhs);
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+    const btQuaternion rotation = link.m_cachedWorldTransform.getRotation();
+    if (link.m_jointType == btMultibodyLink::eRevolute) {
+      row.m_contactNormal1.setZero();
+      row.m_contactNormal2.setZero();
+      row.m_relpos1CrossNormal = quatRotate(rotation, link.m_axes[0].m_topVec);
+      row.m_relpos2CrossNormal = -row.m_relpos1CrossNormal;
+    } else {
+      row.m_contactNormal1 = quatRotate(rotation, link.m_axes[0].m_bottomVec);
+      row.m_contactNormal2 = -row.m_contactNormal1;
+      row.m_relpos1CrossNormal.setZero();
+      row.m_relpos2CrossNormal.setZero();
+    }
+  }
+
+ private:
+  // fillMultiBodyConstraint for a velocity row on body A alone: no position
+  // error, relaxation 1, no damping, no CFM.
+  void fill_own_joint(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, const btContactSolverInfo& info,
+                      btScalar desired_velocity) {
+    btMultiBody& mb = *m_bodyA;
+    row.m_multiBodyA = &mb;
+    row.m_multiBodyB = nullptr;
+    row.m_solverBodyIdA = row.m_solverBodyIdB = -1;
+    row.m_linkA = m_linkA;
+    row.m_linkB = m_linkB;
+    const int n = mb.getNumDofs() + 6;
+    row.m_deltaVelAindex = mb.getCompanionId();
+    if (row.m_deltaVelAindex < 0) {
+      row.m_deltaVelAindex = data.m_deltaVelocities.size();
+      mb.setCompanionId(row.m_deltaVelAindex);
+      data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+    }
+    row.m_jacAindex = data.m_jacobians.size();
+    data.m_jacobians.resize(data.m_jacobians.size() + n);
+    data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + n);
+    btScalar* jac = &data.m_jacobians[row.m_jacAindex];
+    btScalar* delta = &data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    std::copy_n(jacobianA(0), n, jac);
+    mb.calcAccelerationDeltasMultiDof(jac, delta, data.scratch_r, data.scratch_v);
+    btScalar denom = 0;
+    for (int i = 0; i < n; ++i) denom += jac[i] * delta[i];
+    row.m_jacDiagABInv = denom > SIMD_EPSILON ? btScalar(1) / denom : btScalar(0);
+    btScalar rel_vel = 0;
+    for (int i = 0; i < n; ++i) rel_vel += mb.getVelocityVector()[i] * jac[i];
+    row.m_friction = 0;
+    row.m_appliedImpulse = 0;
+    row.m_appliedPushImpulse = 0;
+    const btScalar penetration_impulse = -btScalar(0) * info.m_erp / info.m_timeStep * row.m_jacDiagABInv;
+    row.m_rhs = penetration_impulse + (desired_velocity - rel_vel) * btScalar(1) * row.m_jacDiagABInv;
+    row.m_rhsPenetration = 0;
+    row.m_cfm = 0;
+    row.m_lowerLimit = -m_maxAppliedImpulse;
+    row.m_upperLimit = m_maxAppliedImpulse;
+    row.m_angularComponentA.setZero();
+    row.m_angularComponentB.setZero();
+  }
 };
 
 constexpr double kReachable = 0.98;  // of the no-load speed, at which the motor still has 2 % of its stall torque
