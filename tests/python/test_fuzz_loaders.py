@@ -30,7 +30,7 @@ def mutated(draw, original: bytes, values):
     """The original file with one to three edits: truncated, a byte flipped, a line deleted or
     duplicated, a value replaced, junk inserted."""
     data = original
-    for _ in range(draw(st.integers(1, 3), label="edits")):
+    for _ in range(draw(st.integers(1, 3))):
         kind = draw(st.sampled_from(["truncate", "flip", "delete", "duplicate", "value", "value", "junk"]))
         lines = data.split(b"\n")
         if kind == "truncate":
