@@ -25,10 +25,13 @@ from ndacatch import campaign  # noqa: E402
 from ndacatch.campaign.statistics import CONTACT_KEYS  # noqa: E402
 from ndacatch.catching.scenario import SCENARIO_DIR  # noqa: E402
 
-# Each lever: the [control] keys that switch it on (ControlSettings, control_settings.hpp).
-# The shipped files switch the arm's soft catch (impedance and squeeze) on.
-NO_LEVER = {"control.catch_bandwidth_hz": 0.0}  # the squeeze of the soft catch goes with it
+# Each lever: the keys that switch it on ([control]: ControlSettings, control_settings.hpp;
+# the hand-eye calibration: trial/hand_eye.hpp). The shipped files switch the arm's soft catch
+# (impedance and squeeze) and the hand-eye calibration on.
+NO_LEVER = {"control.catch_bandwidth_hz": 0.0,  # the squeeze of the soft catch goes with it
+            "camera.calibration.hand_eye": False}
 LEVERS = {
+    "hand-eye calibration": {"camera.calibration.hand_eye": True},
     "re-planning while closing": {"control.replan_while_closing": True},
     "closing by the arrival's spread (1 sigma)": {"control.close_sigma": 1.0},
     "grasp margin (1 sigma)": {"control.grasp_margin": 1.0},
@@ -48,6 +51,8 @@ def rows() -> dict[str, tuple[str, dict]]:
                                                                             {"control.catch_squeeze_deg": 0.0})
     hold_1s = {"control.hold_time": 1.0, "duration": 1.8}
     out["as shipped, judged after a 1 s hold"] = ("paper.toml", hold_1s)
+    out["as shipped, judged after a 1 s hold, without the hand-eye calibration"] = (
+        "paper.toml", {**hold_1s, "camera.calibration.hand_eye": False})
     out["as shipped, judged after a 1 s hold, squeeze 10 deg"] = ("paper.toml", {**hold_1s, "control.catch_squeeze_deg": 0.0})
     out["fast tier (no lever)"] = ("fast.toml", NO_LEVER)
     out["fast tier, all levers"] = ("fast.toml", ALL)

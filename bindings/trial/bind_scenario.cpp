@@ -5,6 +5,7 @@
 #include "sim/contact_dict.hpp"
 #include "ndacatch/control/mode.hpp"
 #include "ndacatch/parsers/scenario_toml.hpp"
+#include "ndacatch/trial/hand_eye.hpp"
 #include "ndacatch/trial/scenario.hpp"
 
 namespace py = pybind11;
@@ -176,4 +177,21 @@ void init_scenario(py::module_& m) {
   m.def("_load_scenario_file", &load_scenario_file, py::arg("path"), "The Scenario of a TOML file.");
   m.def("_load_scenario_string", &load_scenario_string, py::arg("text"), py::arg("source") = "<string>",
         "The Scenario of TOML text (`source` names it in error messages).");
+  m.def(
+      "hand_eye_correction",
+      [](const Scenario& s) {
+        const HandEyeCorrection c = calibrate_hand_eye(s);
+        py::dict d;
+        d["A"] = c.A;
+        d["b"] = c.b;
+        d["points"] = c.points;
+        d["rms_before"] = c.rms_before;
+        d["rms_after"] = c.rms_after;
+        return d;
+      },
+      py::arg("scenario"),
+      "The hand-eye calibration of a predictive-mode scenario's stereo pair (docs/realism.md, Sensing):\n"
+      "known = A @ triangulated + b, fitted over the points a held ball is imaged at, with the RMS error\n"
+      "(m) of those points before and after. The identity (no points) in paper mode. The trials apply it\n"
+      "when [camera.calibration] hand_eye = true.");
 }

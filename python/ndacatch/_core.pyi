@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'OBSERVATION_BALL_SIZE', 'Outcome', 'PHASES', 'PhaseController', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'Trial', 'TrialBatch', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'observation_size', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
+__all__: list[str] = ['ArmHand', 'ArmHandAnalysis', 'BallMeasurement', 'BlobTracker', 'Camera', 'ContactForces', 'ContactModel', 'DEFAULT_RTOL', 'ForceClosureTest', 'GraspAnalysis', 'GraspQuality', 'Hand', 'Manipulability', 'Mode', 'OBSERVATION_BALL_SIZE', 'Outcome', 'PHASES', 'PhaseController', 'PlannerObjective', 'PlannerOptions', 'QuasistaticResponse', 'Renderer', 'RobustQuality', 'Scenario', 'Scene', 'Trial', 'TrialBatch', 'TrialDraw', 'TrialResult', 'World', 'WorldContact', 'analyze_arm_hand', 'analyze_grasp', 'arm_hand_jacobian', 'compose_urdf', 'contact_frame', 'contact_rows', 'controllable_internal_force', 'draw_perturbations', 'force_closure_lp', 'grasp_matrix', 'grasp_quality', 'hand_eye_correction', 'hand_jacobian', 'joint_rates_for_twist', 'line1_position', 'manipulability', 'normal_squeeze', 'observation_size', 'optimal_contact_forces', 'planar_grasp_matrix', 'primitive_wrenches', 'quasistatic_response', 'render', 'robust_grasp_quality', 'scene_at', 'synergy_jacobian', 'triangulate', 'world_scene']
 class ContactModel:
     """
     Contact model of one finger contact (seed 001, section 2). The value is the number of rows it contributes in a spatial grasp.
@@ -2035,6 +2035,13 @@ def grasp_quality(points: typing.Any, normals: typing.Any, center: typing.Any, *
     alone. L1 space: hull of all primitives; L-infinity: hull of the k^m sums of one primitive per
     contact. epsilon: signed distance from the origin to the nearest facet (<= 0 without force
     closure); a hull of fewer than 6 dimensions gives epsilon 0, volume 0 and a reason.
+    """
+def hand_eye_correction(scenario: Scenario) -> dict:
+    """
+    The hand-eye calibration of a predictive-mode scenario's stereo pair (docs/realism.md, Sensing):
+    known = A @ triangulated + b, fitted over the points a held ball is imaged at, with the RMS error
+    (m) of those points before and after. The identity (no points) in paper mode. The trials apply it
+    when [camera.calibration] hand_eye = true.
     """
 def hand_jacobian(finger_jacobians: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """

@@ -209,6 +209,7 @@ void read_camera(Reader& r, CameraSettings& c) {
   cal.number("rotation_std", c.calibration.rotation);
   cal.number("translation_std", c.calibration.translation);
   cal.number("k1_std", c.calibration.k1);
+  cal.flag("hand_eye", c.hand_eye);
   cal.finish();
   cam.vec3("stereo_eye", c.stereo_eye);
   cam.vec3("stereo_target", c.stereo_target);

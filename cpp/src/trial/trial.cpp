@@ -11,6 +11,7 @@
 #include "ndacatch/control/phase_controller.hpp"
 #include "ndacatch/estimation/ball_estimator.hpp"
 #include "ndacatch/sim/world.hpp"
+#include "ndacatch/trial/hand_eye.hpp"
 #include "ndacatch/trial/referee.hpp"
 #include "ndacatch/trial/world_scene.hpp"
 #include "ndacatch/vision/blob_tracker.hpp"
@@ -18,6 +19,8 @@
 #include "ndacatch/vision/camera.hpp"
 #include "ndacatch/vision/render.hpp"
 #include "ndacatch/vision/triangulation.hpp"
+
+#include "eyes.hpp"
 
 namespace ndacatch {
 namespace {
@@ -39,58 +42,6 @@ void timed_add(bool timing, double& sum, F&& f) {
   const auto t0 = Clock::now();
   f();
   sum += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-}
-
-// One camera of the trial: its renderer (through the true camera), tracker
-// (with the nominal one), image and latest measurement.
-struct Eye {
-  // `off_plane`: the ball may fly well off y = 0 (predictive mode), where its
-  // image is up to ~20 % larger or smaller than the plane model expects.
-  Eye(const Camera& c, const CalibrationError& error, double ball_radius, bool off_plane)
-      : camera(c), truth(with_error(c, error)), k1(error.k1), renderer(truth), tracker(c, [&] {
-          BlobTrackerOptions o;
-          o.ball_radius = ball_radius;
-          if (off_plane) {
-            o.min_area_ratio = 0.7;
-            o.max_area_ratio = 1.45;
-          }
-          return o;
-        }()), image(renderer.image_size()) {}
-  Camera camera;  // nominal: what the tracker, the plane estimate and triangulation use
-  Camera truth;   // nominal + calibration error: what images the world
-  double k1;      // the true lens's residual radial distortion
-  Renderer renderer;
-  BlobTracker tracker;
-  std::vector<std::uint8_t> image;
-  bool image_whole = true;  // `image` is the whole frame (not only the tracker's window or rows)
-  BallMeasurement m;
-};
-
-// The measurement as the true lens's distortion moves it: the image point
-// shifts as the ball's centre would, and the plane estimate follows through
-// the nominal camera (the tracker's plane, y = 0).
-BallMeasurement distorted(const Eye& e, BallMeasurement m) {
-  if (e.k1 == 0 || !m.found) return m;
-  const Eigen::Vector2d uv = distort(e.truth, Eigen::Vector2d(m.u, m.v), e.k1);
-  const Eigen::Vector2d blob = distort(e.truth, Eigen::Vector2d(m.blob_u, m.blob_v), e.k1);
-  m.u = uv.x(), m.v = uv.y(), m.blob_u = blob.x(), m.blob_v = blob.y();
-  const BlobTrackerOptions& o = e.tracker.options();
-  m.world = intersect_plane(e.camera.ray(m.u, m.v), o.plane_point, o.plane_normal);
-  return m;
-}
-
-// The seed's camera; the predictive modes add the second of a stereo pair.
-std::vector<Eye> make_eyes(const Scenario& sc) {
-  const bool stereo = predicts(sc.mode);
-  const CameraSettings& c = sc.camera;
-  const auto error = [&](int i) { return draw_calibration_error(c.calibration, c.calibration_seed, i); };
-  std::vector<Eye> eyes;
-  eyes.emplace_back(Camera::high_speed_default(c.width, c.height), error(0), sc.world.ball.radius, stereo);
-  if (stereo)
-    eyes.emplace_back(Camera::look_at(c.stereo_eye, c.stereo_target, Eigen::Vector3d::UnitZ(), c.width, c.height,
-                                      c.stereo_fov_deg * M_PI / 180.0),
-                      error(1), sc.world.ball.radius, true);
-  return eyes;
 }
 
 // The scenario's occluders as boxes only the cameras see.
@@ -129,7 +80,9 @@ struct TrialState {
       : sc(sc), plan(plan), draw(checked_draw(sc, hand, seed)), wo(perturbed_world(sc, draw, plan.q_standby)),
         world(hand, wo), shown_hand(hand), eyes(make_eyes(sc)), estimator(estimator_options(sc)),
         controller(plan, hand, sc.control, sc.mode), rng(seed), drop_rng(seed ^ 0x64726f7066726d73ull),
-        occluders(occluder_boxes(sc)), referee(sc, hand, plan), n_arm(hand.n_arm_joints()),
+        occluders(occluder_boxes(sc)),
+        hand_eye(sc.camera.hand_eye && predicts(sc.mode) ? &hand_eye_correction(sc) : nullptr),
+        referee(sc, hand, plan), n_arm(hand.n_arm_joints()),
         pose(hand.n_joints() + n_arm) {
     render_options.noise_std = draw.camera_noise_std;
     render_options.noise_model = sc.camera.noise_model;
@@ -158,6 +111,7 @@ struct TrialState {
   RenderOptions render_options;
   HandPoseCache pose_cache;
   const std::vector<Box> occluders;
+  const HandEyeCorrection* hand_eye;  // null: the triangulated points as they are
   Referee referee;
   const int n_arm;
   std::deque<Command> pending;  // commands waiting out the latency
@@ -271,6 +225,7 @@ void estimate(TrialState& s) {
     try {
       obs.position = triangulate(s.eyes[0].camera, Eigen::Vector2d(m0.u, m0.v), s.eyes[1].camera,
                                  Eigen::Vector2d(m1.u, m1.v));
+      if (s.hand_eye) obs.position = s.hand_eye->apply(obs.position);
       obs.found = true;
       s.estimator.add(obs.t, obs.position);
     } catch (const std::invalid_argument&) {

@@ -2,6 +2,37 @@
 
 namespace ndacatch {
 
+namespace {
+
+// The table, the backdrop, the extra boxes and, last, the ball.
+void add_world(Scene& s, const Eigen::Vector3d& ball, const Eigen::Vector3d& ball_velocity, const WorldOptions& world,
+               const SceneColors& colors, const std::vector<Box>& extra_boxes) {
+  const TableParams& t = world.table;
+  Box table;
+  table.pose = Eigen::Isometry3d(Eigen::Translation3d((t.x_min + t.x_max) / 2, 0.0, t.top_z - 0.02));
+  table.size = Eigen::Vector3d(t.x_max - t.x_min, 2 * t.y_half, 0.04);
+  table.color = Eigen::Vector3d::Constant(colors.table);
+  table.id = 2;
+  s.boxes.push_back(table);
+  Box wall;
+  wall.pose = Eigen::Isometry3d(Eigen::Translation3d(0.4, t.backdrop_y + 0.01, 0.0));
+  wall.size = Eigen::Vector3d(2.0, 0.02, 1.2);
+  wall.color = Eigen::Vector3d::Constant(colors.backdrop);
+  wall.id = 3;
+  s.boxes.push_back(wall);
+  s.boxes.insert(s.boxes.end(), extra_boxes.begin(), extra_boxes.end());
+  Sphere b;
+  b.center = ball;
+  b.radius = world.ball.radius;
+  b.color = Eigen::Vector3d::Constant(colors.ball);
+  b.velocity = ball_velocity;
+  b.dynamic = true;
+  b.id = 1;
+  s.spheres.push_back(b);
+}
+
+}  // namespace
+
 Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::Vector3d& ball,
                  const Eigen::Vector3d& ball_velocity, const WorldOptions& world, const SceneColors& colors,
                  const std::vector<Box>& extra_boxes, bool hand_moving) {
@@ -53,28 +84,7 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
       }
     }
   }
-  const TableParams& t = world.table;
-  Box table;
-  table.pose = Eigen::Isometry3d(Eigen::Translation3d((t.x_min + t.x_max) / 2, 0.0, t.top_z - 0.02));
-  table.size = Eigen::Vector3d(t.x_max - t.x_min, 2 * t.y_half, 0.04);
-  table.color = Eigen::Vector3d::Constant(colors.table);
-  table.id = 2;
-  s.boxes.push_back(table);
-  Box wall;
-  wall.pose = Eigen::Isometry3d(Eigen::Translation3d(0.4, t.backdrop_y + 0.01, 0.0));
-  wall.size = Eigen::Vector3d(2.0, 0.02, 1.2);
-  wall.color = Eigen::Vector3d::Constant(colors.backdrop);
-  wall.id = 3;
-  s.boxes.push_back(wall);
-  s.boxes.insert(s.boxes.end(), extra_boxes.begin(), extra_boxes.end());
-  Sphere b;
-  b.center = ball;
-  b.radius = world.ball.radius;
-  b.color = Eigen::Vector3d::Constant(colors.ball);
-  b.velocity = ball_velocity;
-  b.dynamic = true;
-  b.id = 1;
-  s.spheres.push_back(b);
+  add_world(s, ball, ball_velocity, world, colors, extra_boxes);
   return s;
 }
 
@@ -86,6 +96,14 @@ const Eigen::VectorXd& HandPoseCache::update(const Eigen::VectorXd& q) {
     ++still_ticks_;
   }
   return q_;
+}
+
+Scene world_without_hand(const Eigen::Vector3d& ball, const WorldOptions& world, const SceneColors& colors,
+                         const std::vector<Box>& extra_boxes) {
+  Scene s;
+  s.background = Eigen::Vector3d::Constant(colors.backdrop);
+  add_world(s, ball, Eigen::Vector3d::Zero(), world, colors, extra_boxes);
+  return s;
 }
 
 }  // namespace ndacatch

@@ -38,6 +38,9 @@ struct CameraSettings {
   // the true cameras, the tracker and triangulation the nominal ones.
   CalibrationSpread calibration;
   int calibration_seed = 0;
+  // The predictive modes correct their triangulated points by the rig's
+  // hand-eye calibration (hand_eye.hpp); false: as triangulated.
+  bool hand_eye = false;
   // The second camera of the stereo pair (predictive mode): above and in
   // front of the flight, looking down at it; same resolution and rate.
   Eigen::Vector3d stereo_eye{0.30, -0.70, 0.55};

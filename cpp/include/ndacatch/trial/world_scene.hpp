@@ -24,6 +24,11 @@ Scene make_scene(const HandModel& hand, const Eigen::VectorXd& q, const Eigen::V
                  const Eigen::Vector3d& ball_velocity, const WorldOptions& world, const SceneColors& colors = {},
                  const std::vector<Box>& extra_boxes = {}, bool hand_moving = false);
 
+// The same world without the hand: the ball (still) at `ball`, the table,
+// the backdrop and the extra boxes (a calibration target on a thin stick).
+Scene world_without_hand(const Eigen::Vector3d& ball, const WorldOptions& world, const SceneColors& colors = {},
+                         const std::vector<Box>& extra_boxes = {});
+
 // Holds the hand pose used for rendering until the real one moved by more
 // than `tolerance` rad on some joint (1e-3 rad at 0.1 m is 0.1 mm, far below a
 // pixel), so a hand holding still does not invalidate the static cache.
