@@ -20,9 +20,10 @@ from ndacatch.grasp.report import format_report, grasp_report
 # `ndacatch catch` without a scenario: the realistic default, caught by the project's best
 # fixed-hand method (stereo prediction); `--mode paper` is the seed's strategy.
 DEFAULT_CATCH_MODE = "predictive"
-# Its default throw: one the predictive mode catches (seed 0 bounces off a finger). One throw
-# is not the rate: the main job prints the measured campaign rates beside it.
-DEFAULT_CATCH_SEED = 1
+# Its default throw: one the predictive mode catches with all three fingers and the planned sigma
+# (seed 1 ends in a two-finger pinch, seed 11 bounces off a finger). One throw is not the rate:
+# the main job prints the measured campaign rates beside it.
+DEFAULT_CATCH_SEED = 7
 
 
 class CliError(Exception):
