@@ -27,9 +27,10 @@ from ndacatch.catching.scenario import SCENARIO_DIR  # noqa: E402
 
 # Each lever: the keys that switch it on ([control]: ControlSettings, control_settings.hpp;
 # the hand-eye calibration: trial/hand_eye.hpp). The shipped files switch the arm's soft catch
-# (impedance and squeeze) and the hand-eye calibration on.
+# (impedance and squeeze) and the hand-eye calibration on; fast.toml also aims the arm off the
+# grasp's centre (arm_aim_offset_y, _z), which the "no lever" rows zero.
 NO_LEVER = {"control.catch_bandwidth_hz": 0.0,  # the squeeze of the soft catch goes with it
-            "camera.calibration.hand_eye": False}
+            "camera.calibration.hand_eye": False, "control.arm_aim_offset_y": 0.0, "control.arm_aim_offset_z": 0.0}
 LEVERS = {
     "hand-eye calibration": {"camera.calibration.hand_eye": True},
     "re-planning while closing": {"control.replan_while_closing": True},
@@ -58,6 +59,8 @@ def rows() -> dict[str, tuple[str, dict]]:
     out["fast tier, all levers"] = ("fast.toml", ALL)
     out["fast tier as shipped"] = ("fast.toml", {})
     out["fast tier, squeeze 5 deg"] = ("fast.toml", {"control.catch_squeeze_deg": 5.0})
+    out["fast tier as shipped, the ball met at the grasp's centre"] = (
+        "fast.toml", {"control.arm_aim_offset_y": 0.0, "control.arm_aim_offset_z": 0.0})
     return out
 
 

@@ -40,11 +40,13 @@ void def_setting_dicts(py::class_<Scenario>& c) {
     cal["rotation_std"] = k.rotation;
     cal["translation_std"] = k.translation;
     cal["k1_std"] = k.k1;
+    cal["hand_eye"] = s.camera.hand_eye;
     d["calibration"] = cal;
     return d;
   }, "The camera settings (width, height, rate_hz, noise_std, noise_model, exposure, subframes, pixel_area, and "
      "calibration: "
-     "seed and the spreads focal_std, principal_point_std (px), rotation_std (rad), translation_std (m), k1_std).");
+     "seed, the spreads focal_std, principal_point_std (px), rotation_std (rad), translation_std (m), k1_std, and "
+     "hand_eye: the stereo points corrected by the rig's hand-eye calibration).");
   c.def_property_readonly("control", [](const Scenario& s) {
     py::dict d;
     d["rate_hz"] = s.control.rate_hz;
@@ -63,9 +65,12 @@ void def_setting_dicts(py::class_<Scenario>& c) {
     d["catch_impedance_delay"] = s.control.catch_impedance_delay;
     d["catch_squeeze_deg"] = s.control.catch_squeeze_deg;
     d["catch_impedance_in_predictive"] = s.control.catch_impedance_in_predictive;
+    d["arm_aim_offset_y"] = s.control.arm_aim_offset_y;
+    d["arm_aim_offset_z"] = s.control.arm_aim_offset_z;
     return d;
   }, "The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, "
-     "catch_bandwidth_hz, catch_damping_ratio, catch_impedance_delay and catch_squeeze_deg: docs/catching.md).");
+     "catch_bandwidth_hz, catch_damping_ratio, catch_impedance_delay, catch_squeeze_deg and the arm's "
+     "arm_aim_offset_y, arm_aim_offset_z: docs/catching.md).");
   c.def_property_readonly("perturbations", [](const Scenario& s) {
     const Perturbations& P = s.perturbations;
     py::dict d;

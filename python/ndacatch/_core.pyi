@@ -1451,7 +1451,7 @@ class Scenario:
     @property
     def camera(self) -> dict:
         """
-        The camera settings (width, height, rate_hz, noise_std, noise_model, exposure, subframes, pixel_area, and calibration: seed and the spreads focal_std, principal_point_std (px), rotation_std (rad), translation_std (m), k1_std).
+        The camera settings (width, height, rate_hz, noise_std, noise_model, exposure, subframes, pixel_area, and calibration: seed, the spreads focal_std, principal_point_std (px), rotation_std (rad), translation_std (m), k1_std, and hand_eye: the stereo points corrected by the rig's hand-eye calibration).
         """
     @property
     def contact(self) -> dict:
@@ -1461,7 +1461,7 @@ class Scenario:
     @property
     def control(self) -> dict:
         """
-        The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, catch_bandwidth_hz, catch_damping_ratio, catch_impedance_delay and catch_squeeze_deg: docs/catching.md).
+        The controller's settings (the catching levers close_sigma, replan_while_closing, grasp_margin, catch_bandwidth_hz, catch_damping_ratio, catch_impedance_delay, catch_squeeze_deg and the arm's arm_aim_offset_y, arm_aim_offset_z: docs/catching.md).
         """
     @property
     def duration(self) -> float:

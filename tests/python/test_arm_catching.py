@@ -105,3 +105,24 @@ def test_campaign_records_of_the_arm_carry_its_limits(tmp_path):
     for key in ("arm_limit_excess", "arm_speed_ratio", "arm_peak_acceleration", "arm_acceleration_ratio"):
         assert key in rec, key
     assert 0 < rec["arm_acceleration_ratio"] <= 1.0  # the stage's 10 ms acceleration within its limit
+
+
+def _paper_arm(control_extra: str):
+    text = (SCENARIO_DIR / "paper.toml").read_text().replace("[control]\n", "[control]\n" + control_extra, 1)
+    return _core._load_scenario_string(text).with_mode("arm")
+
+
+def _ball_in_hand_at_contact(r) -> np.ndarray:
+    """The ball's y and z relative to the arm's stage at the first contact (the arm at home: 0)."""
+    i = int(np.argmin(np.abs(r.t - r.t_contact)))
+    return r.ball_true[i, 1:] - r.arm_q[i, :2]
+
+
+def test_the_arm_aim_offset_moves_where_the_ball_meets_the_grasp():
+    centred = nc.run_trial(_paper_arm(""), 100003)
+    off = nc.run_trial(_paper_arm("arm_aim_offset_y = 0.004\narm_aim_offset_z = -0.0025\n"), 100003)
+    assert centred.outcome == off.outcome == nc.Outcome.caught
+    moved = _ball_in_hand_at_contact(off) - _ball_in_hand_at_contact(centred)
+    np.testing.assert_allclose(moved, [0.004, -0.0025], atol=0.5e-3)
+    with pytest.raises(ValueError, match="control.arm_aim_offset_y"):
+        _paper_arm("arm_aim_offset_y = 0.05\n")

@@ -67,7 +67,8 @@ void PhaseController::reset() {
   t_ = NAN;
 }
 
-Eigen::Vector2d PhaseController::place_arm(const Eigen::Vector2d& yz) {
+Eigen::Vector2d PhaseController::place_arm(const Eigen::Vector2d& predicted) {
+  const Eigen::Vector2d yz = predicted - Eigen::Vector2d(s_.arm_aim_offset_y, s_.arm_aim_offset_z);
   const CatchCandidate& c = plan_.candidates[aho_candidate_];
   const Eigen::MatrixX2d L = hand_.arm_joint_limits();
   const int k[2] = {arm_y_, arm_z_};

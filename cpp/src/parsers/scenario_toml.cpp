@@ -251,6 +251,8 @@ void read_control(Reader& r, Scenario& s) {
   ctl.number("catch_damping_ratio", s.control.catch_damping_ratio);
   ctl.number("catch_impedance_delay", s.control.catch_impedance_delay);
   ctl.number("catch_squeeze_deg", s.control.catch_squeeze_deg);
+  ctl.number("arm_aim_offset_y", s.control.arm_aim_offset_y);
+  ctl.number("arm_aim_offset_z", s.control.arm_aim_offset_z);
   ctl.flag("catch_impedance_in_predictive", s.control.catch_impedance_in_predictive);
   ctl.finish();
 }

@@ -65,6 +65,9 @@ void validate(const Scenario& s) {
     fail("control.catch_damping_ratio", "must be in (0, 20]");
   if (!(c.catch_impedance_delay >= 0 && c.catch_impedance_delay <= 1))
     fail("control.catch_impedance_delay", "must be in [0, 1] s");
+  for (const auto& [key, v] : {std::pair<const char*, double>{"control.arm_aim_offset_y", c.arm_aim_offset_y},
+                               {"control.arm_aim_offset_z", c.arm_aim_offset_z}})
+    if (!(std::abs(v) <= 0.02)) fail(key, "must be within +-0.02 m (a point inside the grasp)");
   if (!(c.catch_squeeze_deg >= 0 && c.catch_squeeze_deg <= 45))
     fail("control.catch_squeeze_deg", "must be in [0, 45] deg (0: squeeze_deg)");
   // The TOML key of the servo bandwidth is the controller's; its limit is the world's.

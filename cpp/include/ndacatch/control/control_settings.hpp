@@ -44,6 +44,9 @@ struct ControlSettings {
   // (docs/catching.md).
   double catch_squeeze_deg = 0.0;
   bool catch_impedance_in_predictive = false;
+  // Arm mode: the arm carries the grasp so that the ball meets it this far
+  // (m, world y and z) from the grasp's centre. 0: on the centre.
+  double arm_aim_offset_y = 0.0, arm_aim_offset_z = 0.0;
 };
 
 }  // namespace ndacatch

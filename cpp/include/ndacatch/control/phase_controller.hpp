@@ -111,7 +111,7 @@ class PhaseController {
   void aim(const BallObservation& m);               // predictive: re-pick and re-time
   bool predicted_past(const BallObservation& m, double line) const;  // the prediction says: crossed it
   void retarget(int candidate);  // pre-shape toward that candidate's theta_goal
-  Eigen::Vector2d place_arm(const Eigen::Vector2d& yz);  // arm mode: returns yz relative to the arm
+  Eigen::Vector2d place_arm(const Eigen::Vector2d& predicted);  // arm mode: returns the aim relative to the arm
   Eigen::VectorXd opened(const Eigen::VectorXd& q, double rad) const;  // joints 2, 3 by rad (negative opens)
   double velocity_x() const;
   double close_lead() const;  // close_lead, plus close_sigma of the arrival's uncertainty
