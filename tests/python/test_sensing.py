@@ -23,6 +23,7 @@ principal_point_std = 1.0
 rotation_std = 1.0e-3
 translation_std = 1.0e-3
 k1_std = 0.005
+hand_eye = true
 """
 
 
@@ -62,9 +63,10 @@ def test_scenario_reports_the_sensing_keys():
     assert c["noise_model"] == "independent" and c["subframes"] == 8 and c["pixel_area"] is True
     assert c["exposure"] == pytest.approx(1e-3)
     assert c["calibration"] == {"seed": 1, "focal_std": 0.003, "principal_point_std": 1.0, "rotation_std": 1e-3,
-                                "translation_std": 1e-3, "k1_std": 0.005}
+                                "translation_std": 1e-3, "k1_std": 0.005, "hand_eye": True}
     d = _core._load_scenario_string("").camera
     assert d["noise_model"] == "fixed_field" and d["pixel_area"] is False and d["calibration"]["rotation_std"] == 0
+    assert d["calibration"]["hand_eye"] is False
     with pytest.raises(ValueError, match="camera.calibration.k1_std"):
         _core._load_scenario_string("[camera.calibration]\nk1_std = -1")
 
