@@ -95,19 +95,6 @@ struct Drives {
   ServoGains gains;  // the group's position loop
 };
 
-// A motor-driven joint as a real servo drive runs it: a velocity loop far
-// stiffer than the position loop around it, so the position loop asks for
-// v_des = v_ref + w e / (2 zeta) (the PD law below, with the reference's
-// velocity fed forward), held within the joint's velocity limit, and the
-// velocity loop reaches it within the torque range the motor has at this
-// speed. Bullet's solver runs the velocity loop (a velocity-motor row),
-// implicitly with every other joint and contact: an explicit per-joint law is
-// unstable where a finger's joints 2 and 3 are strongly coupled (M23^2 near
-// M22 M33), the chatter of joint 3 at Bullet's velocity cap. The row's
-// impulse is symmetric, so the range [lower, upper] is split into an explicit
-// torque at its middle and a row bounded by its half width. `gain`: the
-// share of the velocity error the loop closes per tick (1: within the tick).
-// Returns the explicit torque (with the gear's friction).
 // A velocity-motor row that Bullet's island solver also solves for a link
 // without a collider (the arm's carriages): Bullet files a constraint under
 // its link's collider's island and drops it when there is none, so the row
@@ -203,6 +190,19 @@ class DriveRow : public btMultiBodyJointMotor {
 
 constexpr double kReachable = 0.98;  // of the no-load speed, at which the motor still has 2 % of its stall torque
 
+// A motor-driven joint as a real servo drive runs it: a velocity loop far
+// stiffer than the position loop around it, so the position loop asks for
+// v_des = v_ref + w e / (2 zeta) (the PD law below, with the reference's
+// velocity fed forward), held within the joint's velocity limit, and the
+// velocity loop reaches it within the torque range the motor has at this
+// speed. Bullet's solver runs the velocity loop (a velocity-motor row),
+// implicitly with every other joint and contact: an explicit per-joint law is
+// unstable where a finger's joints 2 and 3 are strongly coupled (M23^2 near
+// M22 M33), the chatter of joint 3 at Bullet's velocity cap. The row's
+// impulse is symmetric, so the range [lower, upper] is split into an explicit
+// torque at its middle and a row bounded by its half width. `gain`: the
+// share of the velocity error the loop closes per tick (1: within the tick).
+// Returns the explicit torque (with the gear's friction).
 double drive_motor(btMultiBodyJointMotor& row, const MotorParams& m, double v_des, double v, double gain, double dt) {
   const TorqueRange range = motor_torque_range(m, v);
   row.setVelocityTarget(v_des, gain);
