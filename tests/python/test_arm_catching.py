@@ -126,3 +126,13 @@ def test_the_arm_aim_offset_moves_where_the_ball_meets_the_grasp():
     np.testing.assert_allclose(moved, [0.004, -0.0025], atol=0.5e-3)
     with pytest.raises(ValueError, match="control.arm_aim_offset_y"):
         _paper_arm("arm_aim_offset_y = 0.05\n")
+
+
+def test_a_posed_shared_hand_does_not_move_the_next_trial():
+    sc = nc.load_scenario().with_mode("arm")
+    before = nc.run_trial(sc, 100003, log=False)
+    hand = nc.catching.scenario_hand(sc)
+    hand.arm_q = hand.arm_joint_limits[:, 1] * 0.5  # a caller poses the cached model
+    after = nc.run_trial(sc, 100003, log=False)
+    assert after.outcome == before.outcome == nc.Outcome.caught
+    assert after.t_contact == before.t_contact and after.sigma_achieved == before.sigma_achieved

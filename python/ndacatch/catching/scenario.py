@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from ndacatch import _core
 from ndacatch.data import DATA_DIR
 
@@ -35,7 +37,8 @@ def _hand_key(scenario) -> tuple:
 
 def scenario_hand(scenario):
     """The hand of a scenario (its hand_urdf, or the NDA Hand), loaded once; in arm mode the
-    ArmHand of its arm_urdf (default: the built-in catching stage) carrying that hand."""
+    ArmHand of its arm_urdf (default: the built-in catching stage) carrying that hand, its arm
+    put back at home (the URDF's zero, within the limits) on every call."""
     from ndacatch import ArmHand, Hand  # noqa: PLC0415
     from ndacatch.data import NDA_ARM_URDF, NDA_HAND_URDF  # noqa: PLC0415
 
@@ -46,7 +49,13 @@ def scenario_hand(scenario):
             _hands[key] = Hand.from_urdf(hand_path)
         else:
             _hands[key] = ArmHand.from_urdf(scenario.arm_urdf or str(NDA_ARM_URDF), hand_path)
-    return _hands[key]
+    hand = _hands[key]
+    if hand.n_arm_joints:
+        # A trial starts its arm where the model stands, and the plan was made at home: a
+        # caller that posed the shared model (hand.arm_q = ...) must not move later trials.
+        lim = hand.arm_joint_limits
+        hand.arm_q = np.clip(0.0, lim[:, 0], lim[:, 1])
+    return hand
 
 
 def _planner_key(scenario) -> tuple:
