@@ -185,7 +185,7 @@ void init_scenario(py::module_& m) {
   m.def(
       "hand_eye_correction",
       [](const Scenario& s) {
-        const HandEyeCorrection c = calibrate_hand_eye(s);
+        const HandEyeCorrection& c = hand_eye_correction(s);  // the map the trials apply
         py::dict d;
         d["A"] = c.A;
         d["b"] = c.b;

@@ -15,7 +15,6 @@
 #include "ndacatch/trial/referee.hpp"
 #include "ndacatch/trial/world_scene.hpp"
 #include "ndacatch/vision/blob_tracker.hpp"
-#include "ndacatch/vision/calibration_error.hpp"
 #include "ndacatch/vision/camera.hpp"
 #include "ndacatch/vision/render.hpp"
 #include "ndacatch/vision/triangulation.hpp"

@@ -2,8 +2,9 @@
 //
 // A rig calibrated once keeps its error (CameraSettings::calibration, drawn
 // once per calibration seed): every point triangulated near the catch is off
-// by about the same few millimetres (4.8 mm on the realistic default's draw),
-// which is enough for the arm to close the third finger beside the ball. A
+// by about the same few millimetres (the realistic default's draw: 4.6 mm rms
+// over the catching region, 4.8 mm where the ball met the arm's hand), which
+// is enough for the arm to close the third finger beside the ball. A
 // lab measures that bias: the hand holds the ball at known points of its
 // workspace (the robot's kinematics place it; exact here, as this world
 // models no kinematic error), both cameras image it through their true
