@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <iterator>
+#include <optional>
 #include <utility>
 
 #include <pybind11/eigen.h>
@@ -37,10 +38,13 @@ py::dict result_dict(const ManipulationResult& r) {
   log["t"] = r.log.t;
   log["commanded"] = r.log.commanded;
   log["achieved"] = r.log.achieved;
+  log["estimated"] = r.log.estimated;
   log["task"] = r.log.task;
   py::dict d;
   d["tasks"] = tasks;
   d["sigma_start"] = r.sigma_start;
+  d["estimate_error"] = r.estimate_error;
+  d["estimate_error_deg"] = r.estimate_error_deg;
   d["log"] = log;
   return d;
 }
@@ -62,6 +66,7 @@ ManipulationSettings settings_from(ManipulationSettings s, const py::dict& kw) {
     if (number != std::end(kNumbers)) s.*(number->second) = py_convert::scalar(value, number->first);
     else if (k == "tasks") s.tasks = value.cast<std::vector<std::string>>();
     else if (k == "grasps") s.grasps = value.cast<std::vector<std::string>>();
+    else if (k == "sensing") s.sensing = value.cast<std::string>();
     else if (k == "one_task_per_trial") {
       if (!py::isinstance<py::bool_>(value)) throw py::value_error("manipulation: one_task_per_trial must be True or False");
       s.one_task_per_trial = value.cast<bool>();
@@ -78,6 +83,7 @@ py::dict settings_dict(const ManipulationSettings& s) {
   d["grasps"] = s.grasps;
   for (const auto& [name, member] : kNumbers) d[name] = s.*member;
   d["one_task_per_trial"] = s.one_task_per_trial;
+  d["sensing"] = s.sensing;
   return d;
 }
 
@@ -91,16 +97,19 @@ void init_manipulation_run(py::module_& m) {
 
   m.def(
       "_manipulate",
-      [](World& world, const py::dict& settings, bool log) {
+      [](World& world, const py::dict& settings, bool log, std::optional<Eigen::Vector3d> ball_guess) {
         const ManipulationSettings s = settings_from(ManipulationSettings{}, settings);
+        const Eigen::Vector3d guess = ball_guess.value_or(Eigen::Vector3d::Constant(NAN));
+        if (ball_guess && !guess.allFinite()) throw py::value_error("manipulate: ball_guess contains NaN or infinite values");
         ManipulationResult r;
         {
           py::gil_scoped_release release;
-          r = manipulate(world, s, log);
+          r = manipulate(world, s, log, guess);
         }
         return result_dict(r);
       },
-      py::arg("world"), py::arg("settings"), py::arg("log") = true, "The C++ manipulation; use ndacatch.manipulate.");
+      py::arg("world"), py::arg("settings"), py::arg("log") = true, py::arg("ball_guess") = py::none(),
+      "The C++ manipulation; use ndacatch.manipulate.");
   m.def(
       "_run_manipulation_trial",
       [](const Scenario& sc, const HandModel& hand, const CatchPlan& plan, std::uint64_t seed, const py::dict& settings,

@@ -1943,7 +1943,7 @@ def _load_scenario_string(text: str, source: str = '<string>') -> Scenario:
     """
     The Scenario of TOML text (`source` names it in error messages).
     """
-def _manipulate(world: World, settings: dict, log: bool = True) -> dict:
+def _manipulate(world: World, settings: dict, log: bool = True, ball_guess: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None = None) -> dict:
     """
     The C++ manipulation; use ndacatch.manipulate.
     """

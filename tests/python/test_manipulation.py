@@ -136,6 +136,37 @@ def test_held_ball_in_the_ideal_world_follows_a_commanded_translation():
     assert man["log"]["achieved"][-1, 2] == pytest.approx(-0.005, abs=1e-3)
 
 
+def test_the_controller_sees_the_hands_estimate_of_the_ball_not_the_simulators():
+    """By default the controller steers by the hand's own estimate (joint encoders and which links
+    touch): an estimate, off the true ball by a little while it is held; with sensing="true" it is
+    the simulator's ball itself, and the two runs differ from the first tick the controller acts."""
+    scenario = nc.load_scenario(SCENARIO_DIR / "ideal.toml")
+    _, sensed = nc.run_manipulation_trial(scenario, 0, tasks=["-z"])
+    _, exact = nc.run_manipulation_trial(scenario, 0, tasks=["-z"], sensing="true")
+    assert scenario.manipulation["sensing"] == "kinematic"
+    assert 0 < sensed["estimate_error"] < 3e-3 and sensed["estimate_error_deg"] > 0
+    assert exact["estimate_error"] == 0 and exact["estimate_error_deg"] == pytest.approx(0, abs=1e-9)
+    np.testing.assert_allclose(exact["log"]["estimated"], exact["log"]["achieved"], rtol=0, atol=1e-12)
+    off = np.linalg.norm(sensed["log"]["estimated"][:, :3] - sensed["log"]["achieved"][:, :3], axis=1)
+    assert off.max() > 1e-5
+    assert not np.array_equal(sensed["log"]["achieved"], exact["log"]["achieved"])
+
+
+def test_bad_sensing_and_ball_guess_are_clear_errors(tmp_path):
+    """An unknown sensing value names the key; a ball guess must be 3 finite numbers."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[manipulation]\nsensing = "vision"\n')
+    with pytest.raises(ValueError, match="manipulation.sensing: unknown sensing"):
+        nc.load_scenario(bad)
+    world = nc.World(nc.Hand.nda())
+    with pytest.raises(ValueError, match="unknown sensing"):
+        nc.manipulate(world, sensing="vision")
+    with pytest.raises(ValueError, match="ball_guess must be 3 numbers"):
+        nc.manipulate(world, ball_guess=[0.07, 0.0])
+    with pytest.raises(ValueError, match="ball_guess contains NaN"):
+        nc.manipulate(world, ball_guess=[0.07, np.nan, 0.0])
+
+
 def test_after_a_lost_ball_the_remaining_tasks_are_not_run():
     """Seed 1 of manipulation.toml drops the ball during its sequence of 13 tasks: the tasks after
     the one that lost it are not attempted, their measures undefined, and the log ends there."""

@@ -60,6 +60,9 @@ void validate(const ManipulationSettings& s) {
   check::in_closed(s.squeeze_deg, 0.0, 45.0, "manipulation.squeeze_deg");
   check::in_closed(s.grip_force, 0.0, 100.0, "manipulation.grip_force");
   check::in_closed(s.settle, 0.0, 10.0, "manipulation.settle");
+  if (s.sensing != "kinematic" && s.sensing != "true")
+    throw std::invalid_argument("manipulation.sensing: unknown sensing \"" + s.sensing +
+                                "\" (use \"kinematic\" or \"true\")");
   if (s.grasps.empty()) throw std::invalid_argument("manipulation.grasps: needs at least one grasp");
   for (const auto& g : s.grasps) {
     bool known = false;

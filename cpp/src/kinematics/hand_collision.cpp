@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ndacatch {
 namespace {
@@ -115,6 +117,52 @@ double segment_segment_distance(const Eigen::Vector3d& p1, const Eigen::Vector3d
 
 double point_box_distance(const Eigen::Vector3d& p, const Eigen::Isometry3d& box, const Eigen::Vector3d& size) {
   return local_box_distance(box.inverse() * p, size);
+}
+
+namespace {
+
+// The point of a primitive (placed by T) nearest to p: the solid's, so p
+// itself when inside.
+Eigen::Vector3d closest_point(const Primitive& prim, const Eigen::Isometry3d& T, const Eigen::Vector3d& p) {
+  const Eigen::Isometry3d X = T * prim.origin;
+  const Eigen::Vector3d local = X.inverse() * p;
+  Eigen::Vector3d c = local;
+  switch (prim.kind) {
+    case Primitive::Kind::Sphere: {
+      const double n = local.norm();
+      c = n > prim.radius ? Eigen::Vector3d(local * (prim.radius / n)) : local;
+      break;
+    }
+    case Primitive::Kind::Cylinder: {  // axis along local z
+      const Eigen::Vector2d radial = local.head<2>();
+      const double n = radial.norm();
+      c.head<2>() = n > prim.radius ? Eigen::Vector2d(radial * (prim.radius / n)) : radial;
+      c.z() = std::clamp(local.z(), -prim.length / 2, prim.length / 2);
+      break;
+    }
+    case Primitive::Kind::Box:
+      c = local.cwiseMax(-prim.size / 2).cwiseMin(prim.size / 2);
+      break;
+  }
+  return X * c;
+}
+
+}  // namespace
+
+Eigen::Vector3d closest_point_on_link(const HandModel& hand, const std::vector<Eigen::Isometry3d>& T, int link,
+                                      const Eigen::Vector3d& p) {
+  if (link < 0 || link >= static_cast<int>(hand.links().size()) || T.size() != hand.links().size())
+    throw std::invalid_argument("closest_point_on_link: link " + std::to_string(link) + " or the link poses (" +
+                                std::to_string(T.size()) + ") do not match the hand's " +
+                                std::to_string(hand.links().size()) + " links");
+  Eigen::Vector3d best = Eigen::Vector3d::Constant(NAN);
+  double best_d = INFINITY;
+  for (const Primitive& prim : hand.links()[link].collisions) {
+    const Eigen::Vector3d c = closest_point(prim, T[link], p);
+    const double d = (c - p).norm();
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
 }
 
 Clearance hand_clearance(const HandModel& hand, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -325,6 +325,7 @@ void read_manipulation(Reader& r, ManipulationSettings& m) {
   mp.number("settle", m.settle);
   mp.texts("grasps", m.grasps);
   mp.flag("one_task_per_trial", m.one_task_per_trial);
+  mp.text("sensing", m.sensing);
   mp.finish();
 }
 

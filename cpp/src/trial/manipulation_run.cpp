@@ -5,6 +5,7 @@
 #include <set>
 
 #include "ndacatch/control/manipulation_controller.hpp"
+#include "ndacatch/estimation/in_hand_estimator.hpp"
 #include "ndacatch/trial/referee.hpp"
 
 namespace ndacatch {
@@ -34,6 +35,7 @@ JointRateLimits rate_limits(const World& world) {
 // What one tick of the world shows of the held ball.
 struct Contact {
   std::vector<FingerContact> fingers;  // one per touching finger (referee's held_contacts)
+  std::vector<int> links;              // the hand links touching the ball (what contact sensing reports)
   bool held = false;                   // the thumb and another finger, off the table
   // Per finger: normal force (N), friction force on the ball (N, world), friction coefficient.
   std::vector<double> fn, mu;
@@ -58,6 +60,7 @@ Contact look(const World& world, const Eigen::VectorXd& q, const Eigen::VectorXd
   const auto link_poses = hand.link_poses(q);
   for (const WorldContact& k : all) {
     table |= k.body == "table";
+    if (k.link >= 0 && std::find(c.links.begin(), c.links.end(), k.link) == c.links.end()) c.links.push_back(k.link);
     if (k.finger < 0) continue;
     touching.insert(k.finger);
     on_pad[k.finger] = on_pad[k.finger] || k.link == hand.fingers()[k.finger].tip_link;
@@ -144,9 +147,48 @@ void finish(TaskMeter& m, double t_start) {
   if (m.r.success) m.r.task_time = m.t_in - t_start;
 }
 
+// What the controller is given of the held ball: the hand's estimate or, with
+// sensing = "true", the simulator's ball and contacts.
+struct Sensed {
+  ObjectPose pose;
+  std::vector<FingerContact> contacts;
+};
+
+Sensed sense(bool true_sensing, const ObjectPose& truth, const Contact& c, const InHandEstimate& e) {
+  if (true_sensing) return {truth, c.fingers};
+  return {{e.position, e.rotation}, e.contacts};
+}
+
+// The controller's poses carried to the true ball's: the same displacement
+// from where the true ball was when the tasks began (a task moves the ball
+// by its steps from there; an estimate's offset is no part of the task).
+struct TrueFrame {
+  ObjectPose sensed_start, true_start;
+  ObjectPose operator()(const ObjectPose& p) const {
+    return {true_start.position + (p.position - sensed_start.position),
+            p.rotation * sensed_start.rotation.transpose() * true_start.rotation};
+  }
+};
+
+double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return rotation_vector(a * b.transpose()).norm();
+}
+
+// Where the hand believes the ball to be after the catch: at the planned
+// grasp's centre, carried with the palm from where the plan put it to where
+// the palm is now (the arm moves it). planner_hand: the model the plan was made with.
+Eigen::Vector3d planned_ball(const HandModel& planner_hand, const CatchPlan& plan, int candidate,
+                             const HandModel& now) {
+  if (candidate < 0 || candidate >= static_cast<int>(plan.candidates.size())) return Eigen::Vector3d::Constant(NAN);
+  const CatchCandidate& c = plan.candidates[candidate];
+  const int palm = planner_hand.palm_link();
+  const Eigen::Isometry3d planned = planner_hand.link_pose(c.q_goal, palm), palm_now = now.link_pose(c.q_goal, palm);
+  return palm_now * (planned.inverse() * c.ball_center);
+}
+
 }  // namespace
 
-ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool log) {
+ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool log, const Eigen::Vector3d& ball_guess) {
   const std::vector<ManipulationTask> tasks = parse_tasks(s);
   const HandModel& hand = world.hand();
   const double dt = world.options().dt;
@@ -155,12 +197,19 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
   ObjectPose origin = pose;
   const Eigen::VectorXd catch_targets = world.reference().target();
   Contact c = look(world, world.q(), world.qd());
+  // The ball's radius is the scenario's nominal one: trials do not draw it.
+  const bool true_sensing = s.sensing == "true";
+  InHandEstimator estimator(hand, world.options().ball.radius);
+  Sensed seen = sense(true_sensing, pose, c, estimator.reset(world.q(), c.links, ball_guess));
   ManipulationResult out;
   out.sigma_start = held_sigma(hand, world.q(), pose.position, c.fingers);
-  ctrl.hold(world.q(), pose, world.time());
+  ctrl.hold(world.q(), seen.pose, world.time());
+  TrueFrame to_true{seen.pose, pose};
+  double sq_estimate = 0, sq_estimate_deg = 0;
+  int estimated_ticks = 0;
   const int settle = static_cast<int>(std::lround(s.settle / dt)), per_task = static_cast<int>(std::lround(s.budget / dt));
   const int n = settle + per_task * static_cast<int>(tasks.size());
-  if (log) out.log = {Eigen::VectorXd(n), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::VectorXi(n)};
+  if (log) out.log = {Eigen::VectorXd(n), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::VectorXi(n)};
   int task = -1, step = 0, next_step_tick = 0;
   TaskMeter m;
   double t_task = 0;
@@ -174,7 +223,11 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
         lost = true;
         break;
       }
-      if (task < 0) ctrl.rebase(pose), origin = pose;  // the handover is over: the tasks start from here
+      if (task < 0) {  // the handover is over: the tasks start from here
+        ctrl.rebase(seen.pose);
+        origin = pose;
+        to_true = {seen.pose, pose};
+      }
       task = now_task, step = 0, t_task = world.time();
       m = TaskMeter{};
       m.r.name = tasks[task].name;
@@ -183,11 +236,12 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
       next_step_tick = k;
     }
     if (task >= 0 && k == next_step_tick && step < static_cast<int>(tasks[task].steps.size())) {
-      const double d = ctrl.start(tasks[task].steps[step++], c.fingers, world.q(), world.time());
+      const double d = ctrl.start(tasks[task].steps[step++], seen.contacts, world.q(), world.time());
       m.r.planned_duration += d;
       next_step_tick = k + std::max(1, static_cast<int>(std::ceil(d / dt)));
     }
-    Eigen::VectorXd targets = ctrl.update(world.time(), dt, pose, world.q(), c.fingers, world.servo_stiffness());
+    Eigen::VectorXd targets =
+        ctrl.update(world.time(), dt, seen.pose, world.q(), seen.contacts, world.servo_stiffness());
     if (k < settle) {  // the handover: from the catch's squeeze to this one
       const double a = (k + 1.0) / settle;
       targets = (1 - a) * catch_targets + a * targets;
@@ -197,18 +251,29 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
     pose.position = world.ball_position();
     pose.rotation = rotation_from_vector(world.ball_spin() * dt) * pose.rotation;
     c = look(world, world.q(), world.qd());
-    const ObjectPose commanded = ctrl.reference(world.time());
-    if (task >= 0) meter(m, judged(tasks[task]), commanded, ctrl.goal(), pose, c, world.time(), dt, s);
+    seen = sense(true_sensing, pose, c, estimator.update(world.q(), world.qd(), c.links, dt));
+    if (c.held && seen.pose.position.allFinite()) {
+      ++estimated_ticks;
+      sq_estimate += (seen.pose.position - pose.position).squaredNorm();
+      sq_estimate_deg += std::pow(angle_between(seen.pose.rotation, pose.rotation) / kDeg, 2);
+    }
+    const ObjectPose commanded = to_true(ctrl.reference(world.time()));
+    if (task >= 0) meter(m, judged(tasks[task]), commanded, to_true(ctrl.goal()), pose, c, world.time(), dt, s);
     if (log) {
       out.log.t(k) = world.time();
       out.log.commanded.row(k) << (commanded.position - origin.position).transpose(),
           rotation_vector(commanded.rotation * origin.rotation.transpose()).transpose();
       out.log.achieved.row(k) << (pose.position - origin.position).transpose(),
           rotation_vector(pose.rotation * origin.rotation.transpose()).transpose();
+      const ObjectPose believed = to_true(seen.pose);
+      out.log.estimated.row(k) << (believed.position - origin.position).transpose(),
+          rotation_vector(believed.rotation * origin.rotation.transpose()).transpose();
       out.log.task(k) = task;
     }
   }
   if (task >= 0 && !lost) finish(m, t_task), out.tasks.push_back(m.r);
+  out.estimate_error = std::sqrt(sq_estimate / std::max(1, estimated_ticks));
+  out.estimate_error_deg = std::sqrt(sq_estimate_deg / std::max(1, estimated_ticks));
   for (std::size_t i = out.tasks.size(); i < tasks.size(); ++i) {
     TaskResult skipped;
     skipped.name = tasks[i].name;
@@ -219,6 +284,7 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
     out.log.t.conservativeResize(k);
     out.log.commanded.conservativeResize(k, 6);
     out.log.achieved.conservativeResize(k, 6);
+    out.log.estimated.conservativeResize(k, 6);
     out.log.task.conservativeResize(k);
   }
   return out;
@@ -233,7 +299,8 @@ ManipulationTrial run_manipulation_trial(const Scenario& scenario, const HandMod
   out.trial = trial.result();
   if (out.trial.outcome != Outcome::Caught) return out;
   out.manipulated = true;
-  out.manipulation = manipulate(trial.world(), scenario.manipulation, options.log);
+  out.manipulation = manipulate(trial.world(), scenario.manipulation, options.log,
+                                planned_ball(hand, plan, out.trial.candidate, trial.world().hand()));
   return out;
 }
 

@@ -106,7 +106,9 @@ def manipulation_summary(records: list[dict], resamples: int = 1000) -> dict | N
     for the planned sigma (`spearman_planned`, `by_planned_sigma_quartile`, defined for every
     catch, where the achieved one is not: a ball held by two fingers can spin about the line
     through them, and seed 000's measure is undefined), `sigma_defined` (catches with an
-    achieved sigma) and `by_grasp` (success rate and sigma per grasp set)."""
+    achieved sigma), `by_grasp` (success rate and sigma per grasp set), `by_task`, and
+    `estimate_error` (median and p95 over the catches of the controller's RMS ball-estimate error
+    while held: mm, and deg as `estimate_error_deg`)."""
     recs = [r["manipulation"] for r in records if r.get("manipulation")]
     if not recs:
         return None
@@ -135,4 +137,7 @@ def manipulation_summary(records: list[dict], resamples: int = 1000) -> dict | N
         ok = [t2["success"] for m in recs for t2 in m["tasks"] if t2["name"] == t]
         by_task[t] = {"trials": len(ok), "success_rate": float(np.mean(ok))}
     out["by_task"] = by_task
+    for key in ("estimate_error", "estimate_error_deg"):
+        v = [m[key] for m in recs if m.get(key) is not None]
+        out[key] = {"median": float(np.median(v)), "p95": float(np.percentile(v, 95))} if v else None
     return out

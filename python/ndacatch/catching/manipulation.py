@@ -56,21 +56,29 @@ def grasp_plan(scenario, grasp: str = "planned"):
     return _plans[key]
 
 
-def manipulate(world, tasks=None, *, log: bool = True, **settings) -> dict:
+def manipulate(world, tasks=None, *, log: bool = True, ball_guess=None, **settings) -> dict:
     """Run manipulation tasks on `world` (an ndacatch.World whose hand holds the ball) from now.
 
     `tasks`: a list of task strings ('+x', '-rz', '+x +rz -z'; default the issue's 13);
     `settings`: translation (m), rotation_deg, budget (s per task), tolerance (m),
-    tolerance_deg, speed_fraction, feedback_hz, squeeze_deg, settle (s). Returns a dict:
+    tolerance_deg, speed_fraction, feedback_hz, squeeze_deg, settle (s), sensing
+    ("kinematic": the hand's own estimate of the ball from its joints and contacts, the
+    default; "true": the simulator's ball, an upper bound). `ball_guess`: where the hand
+    believes the ball's centre to be (world, m; default the touching fingertips' mean),
+    which the contacts correct where they determine it. Returns a dict:
     `tasks` (per task: name, success, held, planned_duration, task_time, tracking_error (m),
     tracking_error_deg, final_error, final_error_deg, slip (m), friction_margin (N)),
-    `sigma_start`, and `log` (t, commanded and achieved pose (N x 6: position m, rotation
-    vector rad, from the starting pose), task index per tick)."""
+    `sigma_start`, `estimate_error` (m) and `estimate_error_deg` (RMS of the controller's
+    ball estimate from the true ball), and `log` (t, commanded and achieved pose (N x 6:
+    position m, rotation vector rad, from the starting pose), task index per tick)."""
     if not isinstance(world, _core.World):
         raise TypeError(f"world must be an ndacatch.World, got {type(world).__name__}")
     if tasks is not None:
         settings["tasks"] = _task_list(tasks)
-    return _core._manipulate(world, settings, bool(log))
+    guess = None if ball_guess is None else np.asarray(ball_guess, dtype=float)
+    if guess is not None and guess.shape != (3,):
+        raise ValueError(f"ball_guess must be 3 numbers (m), got shape {guess.shape}")
+    return _core._manipulate(world, settings, bool(log), guess)
 
 
 def _task_list(tasks) -> list[str]:
@@ -103,8 +111,9 @@ def manipulation_record(result, manipulation: dict, grasp: str) -> dict:
     """The `manipulation` dict of a trial record: per trial `success` (the share of tasks that
     succeeded), `all_success`, `task_time` (s, mean over the tasks that succeeded),
     `tracking_error` (mm, mean RMS), `tracking_error_deg`, `slip` (mm, the largest),
-    `friction_margin` (N, the smallest), the grasp set, sigma planned, achieved (at the catch)
-    and at the start of the manipulation, and the per-task measures."""
+    `friction_margin` (N, the smallest), `estimate_error` (mm) and `estimate_error_deg` (RMS of
+    the controller's ball estimate from the true ball while held), the grasp set, sigma planned,
+    achieved (at the catch) and at the start of the manipulation, and the per-task measures."""
     every = manipulation["tasks"]
     tasks = [t for t in every if t["attempted"]]  # after a lost ball the rest are not run
     ok = [t for t in tasks if t["success"]]
@@ -122,5 +131,7 @@ def manipulation_record(result, manipulation: dict, grasp: str) -> dict:
         "tracking_error_deg": float(np.mean([t["tracking_error_deg"] for t in tasks])),
         "slip": float(max(t["slip"] for t in tasks) * 1e3),
         "friction_margin": _num(min(margins)) if margins else None,
+        "estimate_error": _num(manipulation["estimate_error"] * 1e3),
+        "estimate_error_deg": _num(manipulation["estimate_error_deg"]),
         "tasks": [{k: (_num(v) if isinstance(v, float) else v) for k, v in t.items()} for t in every],
     }

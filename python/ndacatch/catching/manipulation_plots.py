@@ -10,13 +10,16 @@ from ndacatch.catching.manipulation import quartile_bins
 
 
 def plot_pose(manipulation: dict, path, title: str = "") -> None:
-    """The commanded (dashed) and achieved (solid) object position (mm) and rotation (deg) against
-    time, from `manipulate`'s dict (with its log), each task's span marked and named."""
+    """The commanded (dashed), achieved (solid) and, where it differs from the achieved, the
+    controller's estimated (dotted) object position (mm) and rotation (deg) against time, from
+    `manipulate`'s dict (with its log), each task's span marked and named."""
     plt = _pyplot()
     log, tasks = manipulation["log"], manipulation["tasks"]
     t = np.asarray(log["t"])
     t = t - t[0]
     cmd, ach, k = np.asarray(log["commanded"]), np.asarray(log["achieved"]), np.asarray(log["task"])
+    est = np.asarray(log["estimated"])
+    sensed = not np.allclose(est, ach, rtol=0, atol=1e-12)  # the hand's estimate, not the simulator's ball
     fig, ax = plt.subplots(2, 1, figsize=(9, 5.6), dpi=110, sharex=True)
     colors = ("tab:red", "tab:green", "tab:blue")
     for row, (scale, unit, what) in enumerate(((1e3, "mm", "position"), (180 / np.pi, "deg", "rotation"))):
@@ -24,6 +27,8 @@ def plot_pose(manipulation: dict, path, title: str = "") -> None:
             c = colors[a]
             ax[row].plot(t, scale * cmd[:, 3 * row + a], "--", color=c, lw=1.0, label=f"{'xyz'[a]} commanded")
             ax[row].plot(t, scale * ach[:, 3 * row + a], "-", color=c, lw=1.3, label=f"{'xyz'[a]} achieved")
+            if sensed:
+                ax[row].plot(t, scale * est[:, 3 * row + a], ":", color=c, lw=1.1, label=f"{'xyz'[a]} estimated")
         ax[row].set_ylabel(f"object {what} ({unit})")
         span = max(np.abs(scale * cmd[:, 3 * row:3 * row + 3]).max(), 5.0)  # a dropped ball leaves the picture
         ax[row].set_ylim(-2.5 * span, 2.5 * span)
@@ -39,7 +44,9 @@ def plot_pose(manipulation: dict, path, title: str = "") -> None:
         mark = "ok" if task["success"] else ("dropped" if not task["held"] else "no")
         ax[0].text(t0, ax[0].get_ylim()[1], f" {task['name']}\n {mark}", fontsize=6, va="top", color="0.25")
     ax[1].set_xlabel("time since the manipulation began (s)")
-    fig.suptitle(title or "Manipulation after the catch: commanded (dashed) and achieved (solid) pose", fontsize=9)
+    default = "Manipulation after the catch: commanded (dashed), achieved (solid)" + (
+        " and estimated (dotted) pose" if sensed else " pose")
+    fig.suptitle(title or default, fontsize=9)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

@@ -40,7 +40,10 @@ def format_manipulation(m: dict) -> str:
                      f"error {t['final_error'] * 1e3:.2f} mm / {t['final_error_deg']:.2f} deg, "
                      f"tracking {t['tracking_error'] * 1e3:.2f} mm, slip {t['slip'] * 1e3:.2f} mm, "
                      f"margin {margin}" + ("" if t["held"] else ", DROPPED"))
-    lines.append(f"tasks done: {sum(t['success'] for t in m['tasks'])}/{len(m['tasks'])}")
+    off = ("-" if m["estimate_error"] is None else
+           f"{m['estimate_error']:.2f} mm / {m['estimate_error_deg']:.2f} deg RMS while held")
+    lines.append(f"tasks done: {sum(t['success'] for t in m['tasks'])}/{len(m['tasks'])}; "
+                 f"the controller's ball estimate off the true ball: {off}")
     return "\n".join(lines)
 
 
@@ -65,7 +68,8 @@ def catch_and_manipulate(args, scenario, out: Path) -> list[str]:
         print(format_manipulation(summary["manipulation"]))
         if not args.no_plots:
             plot_pose(man, out / "manipulation.png",
-                      f"{scenario.name}, seed {args.seed}, {args.grasp} grasp: commanded (dashed) and achieved (solid)")
+                      f"{scenario.name}, seed {args.seed}, {args.grasp} grasp: commanded (dashed), achieved (solid)"
+                      + (", estimated (dotted)" if scenario.manipulation["sensing"] != "true" else ""))
             written.append("manipulation.png")
     (out / "trial.json").write_text(json.dumps(summary, indent=1))
     return written

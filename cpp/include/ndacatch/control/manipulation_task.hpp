@@ -63,6 +63,11 @@ struct ManipulationSettings {
   // fresh catch (every grasp set meets every task, and no task starts from
   // another's end); off: every task in turn after one catch.
   bool one_task_per_trial = false;
+  // What the controller knows of the held ball: "kinematic", the hand's own
+  // estimate from its joint encoders and per-link contact sensing
+  // (estimation/in_hand_estimator.hpp); "true", the simulator's ball pose and
+  // Bullet's contacts (an upper bound: no sensing error at all).
+  std::string sensing = "kinematic";
 };
 
 // Throws std::invalid_argument naming the key ("manipulation.budget: ...").

@@ -30,4 +30,11 @@ double segment_segment_distance(const Eigen::Vector3d& a0, const Eigen::Vector3d
 // Signed distance from a point to a box (pose, full extents): negative inside.
 double point_box_distance(const Eigen::Vector3d& p, const Eigen::Isometry3d& box, const Eigen::Vector3d& size);
 
+// The point of link `link`'s collision solid nearest to p, for the solids the
+// world simulates (spheres, cylinders as cylinders, boxes), with the link
+// poses T (HandModel::link_poses): on its surface when p is outside it.
+// NaN for a link without collision primitives.
+Eigen::Vector3d closest_point_on_link(const HandModel& hand, const std::vector<Eigen::Isometry3d>& T, int link,
+                                      const Eigen::Vector3d& p);
+
 }  // namespace ndacatch

@@ -1,8 +1,10 @@
 // The manipulation phase after a catch (issue 17), run on the catching trial's
 // own World: the ball as Bullet holds it (it can slip, roll or drop), the
 // manipulation controller commanding the joints, and the measures of every task.
-// The controller is fed the true ball pose and Bullet's contacts (the hand has
-// no sensing of a held ball): its results are upper bounds (docs/manipulation.md).
+// The controller is fed the hand's own estimate of the held ball (its encoders
+// and per-link contact sensing, estimation/in_hand_estimator.hpp), or with
+// sensing = "true" the simulator's ball and contacts (an upper bound); the
+// measures are always of the true ball (docs/manipulation.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -41,20 +43,28 @@ struct TaskResult {
 struct ManipulationLog {
   Eigen::VectorXd t;
   Eigen::MatrixXd commanded, achieved;
+  Eigen::MatrixXd estimated;  // the controller's belief of the pose, from the same start
   Eigen::VectorXi task;  // index of the task each tick belongs to (-1: settling)
 };
 
 struct ManipulationResult {
   std::vector<TaskResult> tasks;
   double sigma_start = NAN;  // sigma of the grasp when the manipulation began
+  // RMS over the ticks the ball is held of the controller's ball estimate
+  // from the true ball: the centre (m) and the turn (deg); 0 with sensing = "true".
+  double estimate_error = NAN, estimate_error_deg = NAN;
   ManipulationLog log;
 };
 
 // Runs the settings' tasks on `world` from now (a caught ball), each from the
 // previous task's goal, until a task ends without the ball held: the tasks
 // after it are not attempted (their measures NaN) and the log ends there.
-// The arm, if any, stays at its targets.
-ManipulationResult manipulate(World& world, const ManipulationSettings& settings, bool log = true);
+// The arm, if any, stays at its targets. ball_guess: where the hand believes
+// the ball's centre to be now (world, m; run_manipulation_trial gives the
+// planned grasp's centre), which fixes what the contacts leave free; NaN: the
+// touching fingertips' mean (estimation/in_hand_estimator.hpp).
+ManipulationResult manipulate(World& world, const ManipulationSettings& settings, bool log = true,
+                              const Eigen::Vector3d& ball_guess = Eigen::Vector3d::Constant(NAN));
 
 struct ManipulationTrial {
   TrialResult trial;
