@@ -162,12 +162,25 @@ std::string read_urdf_text(const std::string& path) {
   return ss.str();
 }
 
+// A link heavier than this is not a hand's (or an arm stage's), and finite
+// values far beyond it overflow in the simulator's dynamics (a mass of 1e308
+// stepped the world to NaN): masses in kg, moments of inertia in kg m^2.
+constexpr double kMaxMass = 1e3, kMaxInertia = 1e3;
+
 void read_inertial(const urdf::Inertial& in, HandLink& L) {
   const std::string& lname = L.name;
+  const auto text = [](double v) { return (std::ostringstream() << v).str(); };
   if (!(std::isfinite(in.mass) && in.mass >= 0))
-    throw std::invalid_argument("URDF link '" + lname + "' has a negative mass (" + (std::ostringstream() << in.mass).str() + ")");
-  for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+    throw std::invalid_argument("URDF link '" + lname + "' has a negative mass (" + text(in.mass) + ")");
+  if (in.mass > kMaxMass)
+    throw std::invalid_argument("URDF link '" + lname + "' has a mass of " + text(in.mass) + " kg, above " +
+                                text(kMaxMass) + " kg");
+  for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}) {
     if (!std::isfinite(v)) throw std::invalid_argument("URDF link '" + lname + "' has a non-finite inertia");
+    if (std::abs(v) > kMaxInertia)
+      throw std::invalid_argument("URDF link '" + lname + "' has an inertia entry of " + text(v) + " kg m^2, beyond " +
+                                  text(kMaxInertia));
+  }
   if (in.ixx < 0 || in.iyy < 0 || in.izz < 0)
     throw std::invalid_argument("URDF link '" + lname + "' has a negative moment of inertia");
   check_origin(in.origin, "link '" + lname + "' inertial");

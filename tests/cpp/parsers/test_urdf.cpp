@@ -144,6 +144,19 @@ TEST(Urdf, MalformedUrdfsAreClearErrors) {
   std::string neg_mass = bad_mass;
   neg_mass.replace(neg_mass.find("abc"), 3, "-1");
   EXPECT_NE(message(neg_mass).find("negative mass"), std::string::npos) << message(neg_mass);
+  // Finite but beyond any hand: a mass of 1e308 kg (it stepped Bullet's world to NaN) and an
+  // inertia of 1e308 kg m^2; the largest accepted values still load.
+  std::string huge_mass = bad_mass;
+  huge_mass.replace(huge_mass.find("abc"), 3, "1e308");
+  EXPECT_NE(message(huge_mass).find("'palm' has a mass of 1e+308 kg, above 1000 kg"), std::string::npos)
+      << message(huge_mass);
+  std::string huge_inertia = bad_mass;
+  huge_inertia.replace(huge_inertia.find("abc"), 3, "1");
+  huge_inertia.replace(huge_inertia.find("ixx=\"1\""), 7, "ixx=\"1e308\"");
+  EXPECT_NE(message(huge_inertia).find("inertia entry of 1e+308 kg m^2"), std::string::npos) << message(huge_inertia);
+  std::string heaviest = bad_mass;
+  heaviest.replace(heaviest.find("abc"), 3, "1000");
+  EXPECT_NO_THROW(load_hand_urdf_string(heaviest));
   std::string neg_radius = tiny();
   neg_radius.replace(neg_radius.find("radius=\"0.01\""), 13, "radius=\"-0.01\"");
   EXPECT_NE(message(neg_radius).find("'f_tip' collision size must be positive"), std::string::npos)
