@@ -94,6 +94,7 @@ def plot_sigma_success(records: list[dict], path) -> None:
         name = key.replace("sigma_", "sigma ")
         ax[row, 0].set_xlabel(f"{name} ((m/s)^2 per (rad/s)^2)")
         ax[row, 0].set_ylabel("task succeeded (jittered); bars: rate")
+        ax[row, 1].set_xlim(ax[row, 0].get_xlim())  # the same sigma axis, however few successes
         ax[row, 1].set_xlabel(name)
         ax[row, 1].set_ylabel("task time (ms, tasks that succeeded)")
         for a in ax[row]:
