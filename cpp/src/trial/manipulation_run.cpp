@@ -90,7 +90,22 @@ struct TaskMeter {
   // impulse sits on the cone's edge tick by tick while a contact sticks on average.
   std::vector<double> fn;
   std::vector<Eigen::Vector3d> ft;
+
+  static TaskMeter start(const std::string& name, int fingers) {
+    TaskMeter m;
+    m.r.name = name;
+    m.r.planned_duration = 0;
+    m.slip = Eigen::VectorXd::Zero(fingers);
+    return m;
+  }
 };
+
+TaskResult not_attempted(const std::string& name) {
+  TaskResult r;
+  r.name = name;
+  r.attempted = false;
+  return r;
+}
 
 constexpr double kForceWindow = 0.01;  // s
 
@@ -170,8 +185,39 @@ struct TrueFrame {
   }
 };
 
-double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return rotation_vector(a * b.transpose()).norm();
+// The RMS of the controller's estimate from the true ball over the ticks it is held.
+struct EstimateMeter {
+  double sq = 0, sq_deg = 0;
+  int ticks = 0;
+  void add(const ObjectPose& seen, const ObjectPose& truth) {
+    ++ticks;
+    sq += (seen.position - truth.position).squaredNorm();
+    sq_deg += std::pow(rotation_vector(seen.rotation * truth.rotation.transpose()).norm() / kDeg, 2);
+  }
+  void write(ManipulationResult& out) const {
+    if (ticks == 0) return;  // NaN: the ball was never held
+    out.estimate_error = std::sqrt(sq / ticks);
+    out.estimate_error_deg = std::sqrt(sq_deg / ticks);
+  }
+};
+
+// A pose relative to the origin as a log row: position (m), rotation vector (rad).
+Eigen::Matrix<double, 1, 6> relative(const ObjectPose& p, const ObjectPose& origin) {
+  Eigen::Matrix<double, 1, 6> row;
+  row << (p.position - origin.position).transpose(), rotation_vector(p.rotation * origin.rotation.transpose()).transpose();
+  return row;
+}
+
+ManipulationLog sized_log(int n) {
+  return {Eigen::VectorXd(n), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::VectorXi(n)};
+}
+
+void trim(ManipulationLog& log, int n) {  // to the ticks run
+  log.t.conservativeResize(n);
+  log.commanded.conservativeResize(n, 6);
+  log.achieved.conservativeResize(n, 6);
+  log.estimated.conservativeResize(n, 6);
+  log.task.conservativeResize(n);
 }
 
 // Where the hand believes the ball to be after the catch: at the planned
@@ -205,11 +251,10 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
   out.sigma_start = held_sigma(hand, world.q(), pose.position, c.fingers);
   ctrl.hold(world.q(), seen.pose, world.time());
   TrueFrame to_true{seen.pose, pose};
-  double sq_estimate = 0, sq_estimate_deg = 0;
-  int estimated_ticks = 0;
+  EstimateMeter estimate;
   const int settle = static_cast<int>(std::lround(s.settle / dt)), per_task = static_cast<int>(std::lround(s.budget / dt));
   const int n = settle + per_task * static_cast<int>(tasks.size());
-  if (log) out.log = {Eigen::VectorXd(n), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::MatrixXd(n, 6), Eigen::VectorXi(n)};
+  if (log) out.log = sized_log(n);
   int task = -1, step = 0, next_step_tick = 0;
   TaskMeter m;
   double t_task = 0;
@@ -229,10 +274,7 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
         to_true = {seen.pose, pose};
       }
       task = now_task, step = 0, t_task = world.time();
-      m = TaskMeter{};
-      m.r.name = tasks[task].name;
-      m.r.planned_duration = 0;
-      m.slip = Eigen::VectorXd::Zero(hand.n_fingers());
+      m = TaskMeter::start(tasks[task].name, hand.n_fingers());
       next_step_tick = k;
     }
     if (task >= 0 && k == next_step_tick && step < static_cast<int>(tasks[task].steps.size())) {
@@ -252,41 +294,21 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
     pose.rotation = rotation_from_vector(world.ball_spin() * dt) * pose.rotation;
     c = look(world, world.q(), world.qd());
     seen = sense(true_sensing, pose, c, estimator.update(world.q(), world.qd(), c.links, dt));
-    if (c.held && seen.pose.position.allFinite()) {
-      ++estimated_ticks;
-      sq_estimate += (seen.pose.position - pose.position).squaredNorm();
-      sq_estimate_deg += std::pow(angle_between(seen.pose.rotation, pose.rotation) / kDeg, 2);
-    }
+    if (c.held && seen.pose.position.allFinite()) estimate.add(seen.pose, pose);
     const ObjectPose commanded = to_true(ctrl.reference(world.time()));
     if (task >= 0) meter(m, judged(tasks[task]), commanded, to_true(ctrl.goal()), pose, c, world.time(), dt, s);
     if (log) {
       out.log.t(k) = world.time();
-      out.log.commanded.row(k) << (commanded.position - origin.position).transpose(),
-          rotation_vector(commanded.rotation * origin.rotation.transpose()).transpose();
-      out.log.achieved.row(k) << (pose.position - origin.position).transpose(),
-          rotation_vector(pose.rotation * origin.rotation.transpose()).transpose();
-      const ObjectPose believed = to_true(seen.pose);
-      out.log.estimated.row(k) << (believed.position - origin.position).transpose(),
-          rotation_vector(believed.rotation * origin.rotation.transpose()).transpose();
+      out.log.commanded.row(k) = relative(commanded, origin);
+      out.log.achieved.row(k) = relative(pose, origin);
+      out.log.estimated.row(k) = relative(to_true(seen.pose), origin);
       out.log.task(k) = task;
     }
   }
   if (task >= 0 && !lost) finish(m, t_task), out.tasks.push_back(m.r);
-  out.estimate_error = std::sqrt(sq_estimate / std::max(1, estimated_ticks));
-  out.estimate_error_deg = std::sqrt(sq_estimate_deg / std::max(1, estimated_ticks));
-  for (std::size_t i = out.tasks.size(); i < tasks.size(); ++i) {
-    TaskResult skipped;
-    skipped.name = tasks[i].name;
-    skipped.attempted = false;
-    out.tasks.push_back(skipped);
-  }
-  if (log) {  // the ticks run
-    out.log.t.conservativeResize(k);
-    out.log.commanded.conservativeResize(k, 6);
-    out.log.achieved.conservativeResize(k, 6);
-    out.log.estimated.conservativeResize(k, 6);
-    out.log.task.conservativeResize(k);
-  }
+  estimate.write(out);
+  for (std::size_t i = out.tasks.size(); i < tasks.size(); ++i) out.tasks.push_back(not_attempted(tasks[i].name));
+  if (log) trim(out.log, k);
   return out;
 }
 
