@@ -181,11 +181,13 @@ def main(argv=None) -> int:
     p.add_argument("--vector-steps", type=int, default=1300,
                    help="steps of the batch per figure (default 1300: two episodes of every sub-env)")
     p.add_argument("--modes", nargs="+", default=["paper", "predictive"], choices=["paper", "predictive", "arm"])
+    p.add_argument("--scenario", default=None,
+                   help="scenario TOML whose modes are measured (default: the realistic paper.toml)")
     args = p.parse_args(argv)
     print(f"load before: {' '.join(f'{x:.2f}' for x in os.getloadavg())} (1, 5, 15 min) on {os.cpu_count()} cores")
     singles, batches, stages = [], [], []
     for mode in args.modes:
-        scenario = nc.load_scenario().with_mode(mode)
+        scenario = nc.load_scenario(args.scenario).with_mode(mode)
         nc.run_trial(scenario, 0, log=False)  # the plan and first-call costs out of the figures
         singles.append((mode, *single_env_figures(scenario, args.steps)))
         rest = standby(CatchEnv(scenario))

@@ -69,7 +69,7 @@ def manipulate(world, tasks=None, *, log: bool = True, ball_guess=None, **settin
     `tasks` (per task: name, success, held, planned_duration, task_time, tracking_error (m),
     tracking_error_deg, final_error, final_error_deg, slip (m), friction_margin (N)),
     `sigma_start`, `estimate_error` (m) and `estimate_error_deg` (RMS of the controller's
-    ball estimate from the true ball), and `log` (t, commanded and achieved pose (N x 6:
+    ball estimate from the true ball while held), and `log` (t, commanded, achieved and estimated pose (N x 6:
     position m, rotation vector rad, from the starting pose), task index per tick)."""
     if not isinstance(world, _core.World):
         raise TypeError(f"world must be an ndacatch.World, got {type(world).__name__}")

@@ -23,8 +23,8 @@ namespace ndacatch {
 struct InHandEstimate {
   Eigen::Vector3d position = Eigen::Vector3d::Constant(NAN);  // the ball's centre (m, world)
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();     // its turn since reset()
-  // One per touching finger (ascending), as the referee's held_contacts gives
-  // them from the simulator: the point on the finger's solid nearest the
+  // One per touching finger (ascending), in the form of the referee's
+  // held_contacts (which reads the simulator's): the point on the finger's solid nearest the
   // centre and the inward normal (from that point to the centre), averaged
   // over the finger's touching links.
   std::vector<FingerContact> contacts;
@@ -46,7 +46,8 @@ class InHandEstimator {
                               const Eigen::Vector3d& guess = Eigen::Vector3d::Constant(NAN));
   // One tick (dt s): the twist of the last tick's contacts at the measured
   // joint rates qd moves the estimate, then the fit corrects its position.
-  // Without a touching link the estimate stays where it was.
+  // Without a touching link there is no fit and no contact to move it by
+  // after this tick: the estimate stays where the twist left it.
   const InHandEstimate& update(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                const std::vector<int>& touching_links, double dt);
   const InHandEstimate& estimate() const { return e_; }
