@@ -26,6 +26,7 @@ TrialDraw draw_perturbations(const Scenario& sc, std::uint64_t seed) {
     return std::clamp(nominal + std_dev * N(rng), 0.0, hi);
   };
   const ContactParams& c = sc.world.contact;
+  d.contact = c;  // what is not drawn (the rolling-friction switch) is the scenario's
   d.contact.fingertip.restitution = drawn(c.fingertip.restitution, P.hand_restitution_std, 1.0);
   d.contact.link.restitution = drawn(c.link.restitution, P.hand_restitution_std, 1.0);
   d.contact.fingertip.friction = drawn(c.fingertip.friction, P.hand_friction_std, 2.0);
