@@ -126,9 +126,10 @@ def test_bad_calls_are_clear_errors():
 
 
 def test_held_ball_in_the_ideal_world_follows_a_commanded_translation():
-    """Caught in the ideal world, the ball goes 5 mm down within 1 mm, still held."""
+    """Caught in the ideal world, with the ideal world's perfect sensing of the ball (the
+    controller's law alone), the ball goes 5 mm down within 1 mm, still held."""
     scenario = nc.load_scenario(SCENARIO_DIR / "ideal.toml")
-    result, man = nc.run_manipulation_trial(scenario, 0, tasks=["-z"])
+    result, man = nc.run_manipulation_trial(scenario, 0, tasks=["-z"], sensing="true")
     assert result.outcome == nc.Outcome.caught
     task = man["tasks"][0]
     assert task["held"] and task["success"]
@@ -139,12 +140,12 @@ def test_held_ball_in_the_ideal_world_follows_a_commanded_translation():
 def test_the_controller_sees_the_hands_estimate_of_the_ball_not_the_simulators():
     """By default the controller steers by the hand's own estimate (joint encoders and which links
     touch): an estimate, off the true ball by a little while it is held; with sensing="true" it is
-    the simulator's ball itself, and the two runs differ from the first tick the controller acts."""
+    the simulator's ball itself, and the two runs' balls move differently."""
     scenario = nc.load_scenario(SCENARIO_DIR / "ideal.toml")
     _, sensed = nc.run_manipulation_trial(scenario, 0, tasks=["-z"])
     _, exact = nc.run_manipulation_trial(scenario, 0, tasks=["-z"], sensing="true")
     assert scenario.manipulation["sensing"] == "kinematic"
-    assert 0 < sensed["estimate_error"] < 3e-3 and sensed["estimate_error_deg"] > 0
+    assert 0 < sensed["estimate_error"] < 3e-3 and 0 < sensed["estimate_error_deg"] < 10
     assert exact["estimate_error"] == 0 and exact["estimate_error_deg"] == pytest.approx(0, abs=1e-9)
     np.testing.assert_allclose(exact["log"]["estimated"], exact["log"]["achieved"], rtol=0, atol=1e-12)
     off = np.linalg.norm(sensed["log"]["estimated"][:, :3] - sensed["log"]["achieved"][:, :3], axis=1)

@@ -1,22 +1,27 @@
 #include "ndacatch/estimation/in_hand_estimator.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "ndacatch/grasp/grasp_matrix.hpp"
 #include "ndacatch/kinematics/hand_collision.hpp"
 
 namespace ndacatch {
 namespace {
 
-// The prior's weight against a contact's distance residual: small, so that
-// three contacts decide the centre and the prior only fills the directions
-// fewer contacts leave free (its pull is 1 % of a contact's).
-constexpr double kPriorWeight = 0.1;
+// A direction of the centre counts as observed by the contacts when their
+// normals span it with at least this weight (an eigenvalue of sum n n^T; a
+// direction along one contact's normal has 1). Three contacts tilted by u
+// from one plane see that plane's normal with 3 sin^2 u (0.2 at 15 deg), and
+// a squeeze that presses each d into the ball moves the fit along it by
+// d / sin u (1.2 mm for 0.3 mm at 15 deg; sqrt(2 r d) when u = 0): there,
+// and along a pinch's free axes, the prediction is the better estimate and
+// the fit leaves the centre where the twist put it.
+constexpr double kObserved = 0.3;
 constexpr int kIterations = 8;
 constexpr double kStep = 1e-10;  // m: converged
 
@@ -45,26 +50,22 @@ const InHandEstimate& InHandEstimator::reset(const Eigen::VectorXd& q, const std
   hand_.check_q(q);
   check_links(touching_links);
   e_ = InHandEstimate{};
+  links_.clear();
   Eigen::Vector3d start = guess;
-  if (!guess.allFinite()) {
-    start.setZero();
-    int fingers = 0;
-    std::vector<bool> seen(hand_.n_fingers(), false);
+  if (!guess.allFinite()) {  // the mean of the touching fingers' tips, or of every tip
+    std::vector<int> fingers;
     for (int l : touching_links) {
       const int f = hand_.links()[l].finger;
-      if (f < 0 || seen[f]) continue;
-      seen[f] = true;
-      start += hand_.fingertip_center(q, f);
-      ++fingers;
+      if (f >= 0 && std::find(fingers.begin(), fingers.end(), f) == fingers.end()) fingers.push_back(f);
     }
-    if (fingers == 0) return e_;  // nothing touches and no guess: no estimate
-    start /= fingers;
+    if (fingers.empty())
+      for (int f = 0; f < hand_.n_fingers(); ++f) fingers.push_back(f);
+    start.setZero();
+    for (int f : fingers) start += hand_.fingertip_center(q, f);
+    start /= static_cast<double>(fingers.size());
   }
-  if (touching_links.empty()) {
-    e_.position = start;
-    return e_;
-  }
-  fit(q, touching_links, start);
+  e_.position = start;
+  fit(q, touching_links);
   return e_;
 }
 
@@ -74,72 +75,85 @@ const InHandEstimate& InHandEstimator::update(const Eigen::VectorXd& q, const Ei
   hand_.check_q(qd, "qd");
   check_links(touching_links);
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("InHandEstimator::update: dt must be > 0 (s)");
-  if (!e_.position.allFinite()) return reset(q, touching_links);  // nothing yet to move
-  Eigen::Vector3d prior = e_.position;
-  if (!e_.contacts.empty()) {
-    // The object twist that moves the last contacts as the joints move them.
-    Eigen::MatrixXd P(e_.contacts.size(), 3), N(e_.contacts.size(), 3);
-    std::vector<ContactModel> models;
-    for (std::size_t i = 0; i < e_.contacts.size(); ++i) {
-      P.row(i) = e_.contacts[i].point.transpose();
-      N.row(i) = e_.contacts[i].normal.transpose();
-      models.push_back(e_.contacts[i].model);
+  if (!e_.position.allFinite()) return reset(q, touching_links);  // never started
+  if (!links_.empty()) {
+    // The object twist nu = [v; w] whose rigid motion, v + w x (p - c), best
+    // matches the velocities the joints give the last tick's contact points
+    // (each on its own link: hard-finger contacts that stick, G^T nu = J qd).
+    const auto T = hand_.link_poses(q);
+    const int k = static_cast<int>(links_.size());
+    Eigen::MatrixXd A(3 * k, 6);
+    Eigen::VectorXd v(3 * k);
+    for (int i = 0; i < k; ++i) {
+      const Eigen::Vector3d& local = links_[i].local;
+      const Eigen::Vector3d r = T[links_[i].link] * local - e_.position;
+      Eigen::Matrix3d rx;
+      rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+      A.block<3, 3>(3 * i, 0).setIdentity();
+      A.block<3, 3>(3 * i, 3) = -rx;
+      v.segment<3>(3 * i) = hand_.point_jacobian(q, links_[i].link, local) * qd;
     }
-    const Eigen::MatrixXd G = grasp_matrix(P, N, models, e_.position);
-    const Eigen::VectorXd v = hand_.hand_jacobian(q, e_.contacts) * qd;
-    const Eigen::VectorXd nu = G.transpose().completeOrthogonalDecomposition().solve(v);
-    prior += dt * nu.head<3>();
+    const Eigen::Matrix<double, 6, 1> nu = A.completeOrthogonalDecomposition().solve(v);
+    e_.position += dt * nu.head<3>();
     e_.rotation = turn(dt * nu.tail<3>()) * e_.rotation;
   }
-  if (touching_links.empty()) {
-    e_.contacts.clear();
-    return e_;
-  }
-  fit(q, touching_links, prior);
+  fit(q, touching_links);
   return e_;
 }
 
-void InHandEstimator::fit(const Eigen::VectorXd& q, const std::vector<int>& links, const Eigen::Vector3d& prior) {
+void InHandEstimator::fit(const Eigen::VectorXd& q, const std::vector<int>& links) {
   const auto T = hand_.link_poses(q);
-  Eigen::Vector3d c = prior;
-  const double w2 = kPriorWeight * kPriorWeight;
-  double sq = 0;
-  int used = 0;
-  for (int it = 0; it < kIterations; ++it) {
-    Eigen::Matrix3d H = w2 * Eigen::Matrix3d::Identity();
-    Eigen::Vector3d g = w2 * (c - prior);
-    sq = 0, used = 0;
+  Eigen::Vector3d c = e_.position;
+  // Each touching link's nearest point to the centre, and the unit normal
+  // from it to the centre (none for a link without a solid or on the centre).
+  struct Touch {
+    int link;
+    Eigen::Vector3d point, normal;
+    double distance;
+  };
+  const auto touches = [&](const Eigen::Vector3d& centre) {
+    std::vector<Touch> out;
     for (int l : links) {
-      const Eigen::Vector3d p = closest_point_on_link(hand_, T, l, c);
-      const Eigen::Vector3d d = c - p;
-      const double dist = d.norm();
-      if (!p.allFinite() || dist < 1e-12) continue;  // a link without a solid, or the centre on it
-      const Eigen::Vector3d n = d / dist;
-      const double r = dist - radius_;
-      H += n * n.transpose();
-      g += n * r;
-      sq += r * r;
-      ++used;
+      const Eigen::Vector3d p = closest_point_on_link(hand_, T, l, centre);
+      const double d = (centre - p).norm();
+      if (p.allFinite() && d > 1e-12) out.push_back({l, p, (centre - p) / d, d});
     }
-    const Eigen::Vector3d step = -H.ldlt().solve(g);
+    return out;
+  };
+  std::vector<Touch> now = touches(c);
+  for (int it = 0; it < kIterations && !now.empty(); ++it) {
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (const Touch& t : now) {
+      H += t.normal * t.normal.transpose();
+      g += t.normal * (t.distance - radius_);
+    }
+    // Gauss-Newton within the observed directions only.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H);
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const double lambda = eig.eigenvalues()(k);
+      const Eigen::Vector3d u = eig.eigenvectors().col(k);
+      if (lambda >= kObserved) step -= u * (u.dot(g) / lambda);
+    }
     c += step;
+    now = touches(c);
     if (step.norm() < kStep) break;
   }
   e_.position = c;
-  e_.rms_residual = used ? std::sqrt(sq / used) : NAN;
-  // The contacts, one per finger, at the fitted centre.
+  double sq = 0;
+  for (const Touch& t : now) sq += (t.distance - radius_) * (t.distance - radius_);
+  e_.rms_residual = now.empty() ? NAN : std::sqrt(sq / static_cast<double>(now.size()));
+  // The contacts: one per touching link (for the next tick's twist) and one
+  // per finger, its links' averaged (for the controller).
+  links_.clear();
   e_.contacts.clear();
+  for (const Touch& t : now) links_.push_back({t.link, T[t.link].inverse() * t.point});
   for (int f = 0; f < hand_.n_fingers(); ++f) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
     int k = 0;
-    for (int l : links) {
-      if (hand_.links()[l].finger != f) continue;
-      const Eigen::Vector3d x = closest_point_on_link(hand_, T, l, c);
-      if (!x.allFinite() || (c - x).norm() < 1e-12) continue;
-      p += x;
-      n += (c - x).normalized();
-      ++k;
-    }
+    for (const Touch& t : now)
+      if (hand_.links()[t.link].finger == f) p += t.point, n += t.normal, ++k;
     if (k == 0 || n.norm() < 1e-9) continue;
     e_.contacts.push_back({f, p / k, n.normalized(), ContactModel::HardFinger});
   }

@@ -35,7 +35,7 @@ JointRateLimits rate_limits(const World& world) {
 // What one tick of the world shows of the held ball.
 struct Contact {
   std::vector<FingerContact> fingers;  // one per touching finger (referee's held_contacts)
-  std::vector<int> links;              // the hand links touching the ball (what contact sensing reports)
+  std::vector<int> links;              // the hand links pressing on the ball (what touch sensing reports)
   bool held = false;                   // the thumb and another finger, off the table
   // Per finger: normal force (N), friction force on the ball (N, world), friction coefficient.
   std::vector<double> fn, mu;
@@ -60,7 +60,9 @@ Contact look(const World& world, const Eigen::VectorXd& q, const Eigen::VectorXd
   const auto link_poses = hand.link_poses(q);
   for (const WorldContact& k : all) {
     table |= k.body == "table";
-    if (k.link >= 0 && std::find(c.links.begin(), c.links.end(), k.link) == c.links.end()) c.links.push_back(k.link);
+    // A touch sensor reports force, not Bullet's speculative points within its margin.
+    if (k.link >= 0 && k.normal_force > 0 && std::find(c.links.begin(), c.links.end(), k.link) == c.links.end())
+      c.links.push_back(k.link);
     if (k.finger < 0) continue;
     touching.insert(k.finger);
     on_pad[k.finger] = on_pad[k.finger] || k.link == hand.fingers()[k.finger].tip_link;

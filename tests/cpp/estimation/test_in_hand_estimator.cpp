@@ -1,11 +1,12 @@
 // InHandEstimator and closest_point_on_link against independent expectations:
 // the nearest point of every solid of the NDA Hand against a brute-force
 // search over its surface; the held ball's centre against the catch planner's
-// own grasps (fingertips placed one ball radius from a known centre); the
-// integrated twist against a known object motion made by the joint rates of
-// seed 001's qdot = J^+ G^T nu; and bad input.
+// own grasps (fingertips placed one ball radius from a known centre), also
+// with every contact squeezed in; the integrated twist against finite
+// differences of the contact points' forward kinematics; and bad input.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
@@ -15,7 +16,6 @@
 #include "fixtures.hpp"
 #include "ndacatch/control/manipulation_controller.hpp"
 #include "ndacatch/estimation/in_hand_estimator.hpp"
-#include "ndacatch/grasp/grasp_matrix.hpp"
 #include "ndacatch/kinematics/hand_collision.hpp"
 
 namespace {
@@ -100,6 +100,13 @@ TEST(ClosestPointOnLink, MatchesABruteForceSearchOverEverySolidOfTheHand) {
   EXPECT_THROW(closest_point_on_link(hand, {}, 0, Vector3d::Zero()), std::invalid_argument);
 }
 
+// The direction the contact normals (3 x m) see least: the eigenvector of
+// sum n n^T with the smallest eigenvalue (across the contacts' near-common plane).
+Vector3d weakest(const Eigen::Matrix3Xd& normals) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(normals * normals.transpose());
+  return eig.eigenvectors().col(0);
+}
+
 // The tip links of the fingers, which the planner's grasps touch the ball with.
 std::vector<int> tip_links(const HandModel& hand) {
   std::vector<int> tips;
@@ -114,18 +121,16 @@ TEST(InHandEstimator, FindsThePlannedBallFromTheFingertipsAlone) {
     if (!c.feasible) continue;
     InHandEstimator est(hand, kBall);
     // A guess 3 mm off in every direction: the contacts pull it back where
-    // they determine the centre; across the contacts' plane they barely do.
+    // they observe the centre; across the contacts' plane they barely do.
     const Vector3d off(0.003, -0.003, 0.003);
     const InHandEstimate& e = est.reset(c.q_goal, tip_links(hand), c.ball_center + off);
-    const Eigen::Matrix3Xd& n = c.contact_normals;
-    Vector3d axis = (n.col(1) - n.col(0)).cross(n.col(2) - n.col(0)).normalized();  // the weak direction
+    const Vector3d axis = weakest(c.contact_normals);
     const Vector3d err = e.position - c.ball_center;
     EXPECT_LT((err - err.dot(axis) * axis).norm(), 2e-4) << "candidate y " << c.y_c << " z " << c.z_c;
-    // The prior's 1 % pull on a 3 mm guess error: residuals of ~30 um.
-    EXPECT_LT(e.rms_residual, 1e-4);
+    EXPECT_LE(std::abs(err.dot(axis)), std::abs(off.dot(axis)) + 2e-4);  // at worst the guess, where they barely see
     ASSERT_EQ(e.contacts.size(), 3u);
-    for (const FingerContact& fc : e.contacts) {  // at one radius from the centre, normals inward
-      EXPECT_NEAR((fc.point - e.position).norm(), kBall, 1e-4);
+    for (const FingerContact& fc : e.contacts) {  // within the kept offset of one radius, normals inward
+      EXPECT_NEAR((fc.point - e.position).norm(), kBall, std::abs(off.dot(axis)) + 2e-4);
       EXPECT_GT(fc.normal.dot(e.position - fc.point), 0.0);
     }
     ++tested;
@@ -133,37 +138,67 @@ TEST(InHandEstimator, FindsThePlannedBallFromTheFingertipsAlone) {
   EXPECT_GT(tested, 10);
 }
 
-TEST(InHandEstimator, IntegratesTheObjectTwistTheJointsMake) {
+TEST(InHandEstimator, AFingersSqueezeDoesNotPushTheCentreOffTheContactsPlane) {
+  // The planned grasps' fingertips one radius from the centre, seen by an
+  // estimator that believes the ball 0.3 mm larger: every contact pressed
+  // 0.3 mm in, as a squeeze presses them. Across the near-great-circle plane
+  // of the three contacts the residuals would push the centre off by
+  // sqrt(2 r depth) = 4.3 mm (and by depth / sin u = 1.2 mm for contacts u =
+  // 15 deg off it); held still for 200 ticks, the estimate stays there.
+  const HandModel& hand = nda();
+  int tested = 0;
+  for (const CatchCandidate& c : paper_plan().candidates) {
+    if (!c.feasible) continue;
+    InHandEstimator est(hand, kBall + 3e-4);
+    est.reset(c.q_goal, tip_links(hand), c.ball_center);
+    const Eigen::VectorXd still = Eigen::VectorXd::Zero(hand.n_joints());
+    for (int k = 0; k < 200; ++k) est.update(c.q_goal, still, tip_links(hand), 1e-3);
+    const Vector3d axis = weakest(c.contact_normals);
+    const Vector3d err = est.estimate().position - c.ball_center;
+    EXPECT_LT(std::abs(err.dot(axis)), 1e-4) << "candidate y " << c.y_c << " z " << c.z_c;
+    EXPECT_LT((err - err.dot(axis) * axis).norm(), 5e-4);
+    ++tested;
+  }
+  EXPECT_GT(tested, 10);
+}
+
+TEST(InHandEstimator, TheTwistIsTheRigidMotionOfTheContactPointsTheJointsMove) {
+  // Against finite differences: the contact points carried by their links
+  // from q to q + h qd (forward kinematics), and the rigid motion that best
+  // fits their displacements, solved here by normal equations of its own.
   const HandModel& hand = nda();
   const CatchCandidate* pick = nullptr;
   for (const CatchCandidate& c : paper_plan().candidates)
     if (c.feasible && std::abs(c.z_c) < 1e-9) pick = &c;
   ASSERT_NE(pick, nullptr);
+  const std::vector<int> tips = tip_links(hand);
   InHandEstimator est(hand, kBall);
-  Eigen::VectorXd q = pick->q_goal;
-  est.reset(q, tip_links(hand), pick->ball_center);
+  est.reset(pick->q_goal, tips, pick->ball_center);
   const Vector3d c0 = est.estimate().position;
-  // A slow rotation about z with a translation along x, made by the joint rates qdot = J^+ G^T nu.
-  Eigen::Matrix<double, 6, 1> nu;
-  nu << 0.01, 0.0, 0.0, 0.0, 0.0, 0.2;  // m/s, rad/s
-  const double dt = 1e-3;
-  const int ticks = 100;
-  for (int k = 0; k < ticks; ++k) {
-    const InHandEstimate& e = est.estimate();
-    Eigen::MatrixXd P(e.contacts.size(), 3), N(e.contacts.size(), 3);
-    for (std::size_t i = 0; i < e.contacts.size(); ++i)
-      P.row(i) = e.contacts[i].point.transpose(), N.row(i) = e.contacts[i].normal.transpose();
-    const Eigen::MatrixXd G = grasp_matrix(P, N, std::vector<ContactModel>(e.contacts.size(), ContactModel::HardFinger),
-                                           e.position);
-    const Eigen::VectorXd qd = joint_rates_for_twist(G, hand.hand_jacobian(q, e.contacts), nu);
-    q += dt * qd;
-    est.update(q, qd, tip_links(hand), dt);
+  std::vector<Vector3d> local;
+  const auto T0 = hand.link_poses(pick->q_goal);
+  for (std::size_t i = 0; i < tips.size(); ++i)
+    local.push_back(T0[tips[i]].inverse() * est.estimate().contacts[i].point);
+  Eigen::VectorXd qd(hand.n_joints());
+  for (int j = 0; j < qd.size(); ++j) qd(j) = 0.05 * std::sin(1.0 + 2.0 * j);  // rad/s, any motion
+  const double h = 1e-6;
+  const auto T1 = hand.link_poses(pick->q_goal + h * qd);
+  Eigen::Matrix<double, 6, 6> N = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t i = 0; i < tips.size(); ++i) {
+    const Vector3d p = T0[tips[i]] * local[i], v = (T1[tips[i]] * local[i] - p) / h, r = p - c0;
+    Eigen::Matrix<double, 3, 6> a = Eigen::Matrix<double, 3, 6>::Zero();  // v = v_c + w x r
+    a.leftCols<3>().setIdentity();
+    a(0, 4) = r.z(), a(0, 5) = -r.y(), a(1, 3) = -r.z(), a(1, 5) = r.x(), a(2, 3) = r.y(), a(2, 4) = -r.x();
+    N += a.transpose() * a;
+    b += a.transpose() * v;
   }
-  // What the grasp lets the joints do of nu (three hard fingers: all of it), integrated.
-  const double angle = rotation_vector(est.estimate().rotation).norm();
-  EXPECT_NEAR(angle, 0.2 * ticks * dt, 0.002);
-  EXPECT_GT(rotation_vector(est.estimate().rotation).normalized().z(), 0.99);
-  EXPECT_NEAR((est.estimate().position - c0).x(), 0.01 * ticks * dt, 2e-4);
+  const Eigen::Matrix<double, 6, 1> nu = N.ldlt().solve(b);
+  const double dt = 1e-3;
+  est.update(pick->q_goal, qd, tips, dt);
+  const Vector3d turned = rotation_vector(est.estimate().rotation);
+  EXPECT_LT((turned - dt * nu.tail<3>()).norm(), 1e-4 * dt * nu.tail<3>().norm());
+  EXPECT_GT(nu.tail<3>().norm(), 1e-3);  // the motion turns the contacts
 }
 
 TEST(InHandEstimator, WithoutContactsKeepsItsEstimateAndRejectsBadInput) {
@@ -172,11 +207,22 @@ TEST(InHandEstimator, WithoutContactsKeepsItsEstimateAndRejectsBadInput) {
   EXPECT_THROW(InHandEstimator(hand, 0.0), std::invalid_argument);
   EXPECT_THROW(InHandEstimator(hand, NAN), std::invalid_argument);
   InHandEstimator est(hand, kBall);
-  EXPECT_FALSE(est.reset(c.q_goal, {}).position.allFinite());  // no contact, no guess: nothing known
+  // No contact and no guess: the fingertips' mean, a point inside the grasp.
+  Vector3d tips = Vector3d::Zero();
+  for (int f = 0; f < hand.n_fingers(); ++f) tips += hand.fingertip_center(c.q_goal, f) / hand.n_fingers();
+  EXPECT_TRUE(est.reset(c.q_goal, {}).position.isApprox(tips));
   const Vector3d guess(0.07, 0.0, 0.0);
   EXPECT_TRUE(est.reset(c.q_goal, {}, guess).position.isApprox(guess));
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(hand.n_joints());
   EXPECT_TRUE(est.update(c.q_goal, zero, {}, 1e-3).position.isApprox(guess));
+  EXPECT_TRUE(est.estimate().contacts.empty());
+  // Contacts last tick and none now: the joints' motion still carries the estimate.
+  est.reset(c.q_goal, tip_links(hand), c.ball_center);
+  const Vector3d before = est.estimate().position;
+  Eigen::VectorXd qd = zero;
+  qd(hand.fingers()[0].joints[0]) = 0.5;
+  est.update(c.q_goal, qd, {}, 1e-3);
+  EXPECT_GT((est.estimate().position - before).norm(), 1e-7);
   EXPECT_TRUE(est.estimate().contacts.empty());
   EXPECT_THROW(est.reset(c.q_goal, {99}), std::invalid_argument);
   EXPECT_THROW(est.reset(Eigen::VectorXd::Zero(2), {}), std::invalid_argument);

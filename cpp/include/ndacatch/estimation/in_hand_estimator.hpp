@@ -4,13 +4,16 @@
 // a joint-torque threshold gives it) and from the ball's nominal radius;
 // never from the simulator's ball.
 //
-// Position: the centre at one ball radius from the solid of every touching
-// link (Gauss-Newton on the squared distance residuals), with a weak pull to
-// the prediction (the last estimate moved by the contacts' twist) that fixes
-// what fewer than three contacts leave free. Rotation: integrated from the
-// object twist the measured joint rates give through sticking hard-finger
-// contacts, nu = (G^T)^+ J qdot (seed 001, eqs. 2.2 and 2.4: G^T nu = J qdot);
-// it drifts by whatever the ball rolls or slips, as a real hand's estimate does.
+// Each tick the estimate is first moved by the object twist the measured
+// joint rates give through sticking hard-finger contacts, nu = (G^T)^+ J qdot
+// (seed 001, eqs. 2.2 and 2.4: G^T nu = J qdot, one contact per touching
+// link, each with its own link's Jacobian); that integrates the rotation,
+// which drifts by whatever the ball rolls or slips, as a real hand's estimate
+// does. Then the centre is fitted one ball radius from the solid of every
+// touching link (Gauss-Newton on the distance residuals) in the directions
+// the contacts' normals observe; in the others (across the plane of three
+// contacts near one great circle, along a pinch's axis) it stays where the
+// twist put it.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,7 +31,7 @@ struct InHandEstimate {
   // centre and the inward normal (from that point to the centre), averaged
   // over the finger's touching links.
   std::vector<FingerContact> contacts;
-  double rms_residual = NAN;  // m: |distance - radius| over the touching links after the fit
+  double rms_residual = NAN;  // m: RMS of (distance - radius) over the touching links after the fit
 };
 
 class InHandEstimator {
@@ -37,27 +40,31 @@ class InHandEstimator {
   InHandEstimator(const HandModel& hand, double ball_radius);
 
   // Starts an estimate from `guess`, the caller's belief of the centre (the
-  // planned grasp's, say): the fit moves it where the contacts determine it
-  // and leaves it where they do not (three contacts near one great circle of
-  // the ball fix it poorly across that circle's plane). A NaN guess: the mean
-  // of the touching fingers' fingertip centres. The rotation starts at
-  // identity. Throws std::invalid_argument for a bad q or link.
+  // planned grasp's, say): the fit moves it where the contacts observe it and
+  // leaves it where they do not. A NaN guess: the mean of the touching
+  // fingers' fingertip centres (of every finger's, if none touches). The
+  // rotation starts at identity. Throws std::invalid_argument for a bad q or link.
   const InHandEstimate& reset(const Eigen::VectorXd& q, const std::vector<int>& touching_links,
                               const Eigen::Vector3d& guess = Eigen::Vector3d::Constant(NAN));
   // One tick (dt s): the twist of the last tick's contacts at the measured
   // joint rates qd moves the estimate, then the fit corrects its position.
-  // Without a touching link there is no fit and no contact to move it by
-  // after this tick: the estimate stays where the twist left it.
+  // Without a touching link there is no fit (the estimate stays where the
+  // twist left it) and no contact to move it by on the next tick.
   const InHandEstimate& update(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                const std::vector<int>& touching_links, double dt);
   const InHandEstimate& estimate() const { return e_; }
 
  private:
-  void fit(const Eigen::VectorXd& q, const std::vector<int>& links, const Eigen::Vector3d& prior);
+  void fit(const Eigen::VectorXd& q, const std::vector<int>& links);
   void check_links(const std::vector<int>& links) const;
+  struct LinkContact {
+    int link;
+    Eigen::Vector3d local;  // the contact point in its link's frame, at the last fit
+  };
   const HandModel& hand_;
   double radius_;
   InHandEstimate e_;
+  std::vector<LinkContact> links_;  // one per touching link: what the next tick's twist moves
 };
 
 }  // namespace ndacatch
