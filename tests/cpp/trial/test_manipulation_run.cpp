@@ -11,9 +11,12 @@ using ndacatch::test::nda;
 
 namespace {
 
+// The ideal world with its perfect sensing of the held ball (the controller's
+// law alone; the hand's own estimate is tested in estimation/).
 ManipulationTrial held_and_moved(const std::vector<std::string>& tasks) {
   Scenario s = ideal();
   s.manipulation.tasks = tasks;
+  s.manipulation.sensing = "true";
   return run_manipulation_trial(s, nda(), ideal_plan(), 0);
 }
 
