@@ -211,7 +211,7 @@ def lol(levels=9):
     (TEXT.replace('<origin xyz="0 0 -0.045"', '<origin xyz="nan 0 -0.045"'), "nan"),
     (TEXT.replace('<mass value="0.03"/>', '<mass value="-0.03"/>'), "negative mass"),
     (TEXT.replace('<mass value="0.03"/>', '<mass value="abc"/>'), "not a float"),
-    (TEXT.replace('<mass value="0.03"/>', '<mass value="1e308"/>'), "above 1000 kg"),  # once stepped to NaN
+    (TEXT.replace('<mass value="0.03"/>', '<mass value="1e308"/>'), "above 1000 kg"),  # Bullet overflows on it
     (re.sub(r'<sphere radius="[^"]*"', '<sphere radius="0"', TEXT), "must be positive"),
     ("", "malformed URDF"),
     ("\x00\xff" * 1000, "malformed URDF"),

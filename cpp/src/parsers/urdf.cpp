@@ -163,8 +163,8 @@ std::string read_urdf_text(const std::string& path) {
 }
 
 // A link heavier than this is not a hand's (or an arm stage's), and finite
-// values far beyond it overflow in the simulator's dynamics (a mass of 1e308
-// stepped the world to NaN): masses in kg, moments of inertia in kg m^2.
+// values far beyond it overflow in the simulator's dynamics (weight and
+// inertia forces reach inf, the state NaN): masses in kg, moments of inertia in kg m^2.
 constexpr double kMaxMass = 1e3, kMaxInertia = 1e3;
 
 void read_inertial(const urdf::Inertial& in, HandLink& L) {

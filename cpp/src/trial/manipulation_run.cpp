@@ -171,10 +171,7 @@ struct Sensed {
   std::vector<FingerContact> contacts;
 };
 
-Sensed sense(bool true_sensing, const ObjectPose& truth, const Contact& c, const InHandEstimate& e) {
-  if (true_sensing) return {truth, c.fingers};
-  return {{e.position, e.rotation}, e.contacts};
-}
+Sensed sensed(const InHandEstimate& e) { return {{e.position, e.rotation}, e.contacts}; }
 
 // The controller's poses carried to the true ball's: the same displacement
 // from where the true ball was when the tasks began (a task moves the ball
@@ -248,7 +245,7 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
   // The ball's radius is the scenario's nominal one: trials do not draw it.
   const bool true_sensing = s.sensing == "true";
   InHandEstimator estimator(hand, world.options().ball.radius);
-  Sensed seen = sense(true_sensing, pose, c, estimator.reset(world.q(), c.links, ball_guess));
+  Sensed seen = true_sensing ? Sensed{pose, c.fingers} : sensed(estimator.reset(world.q(), c.links, ball_guess));
   ManipulationResult out;
   out.sigma_start = held_sigma(hand, world.q(), pose.position, c.fingers);
   ctrl.hold(world.q(), seen.pose, world.time());
@@ -295,7 +292,8 @@ ManipulationResult manipulate(World& world, const ManipulationSettings& s, bool 
     pose.position = world.ball_position();
     pose.rotation = rotation_from_vector(world.ball_spin() * dt) * pose.rotation;
     c = look(world, world.q(), world.qd());
-    seen = sense(true_sensing, pose, c, estimator.update(world.q(), world.qd(), c.links, dt));
+    seen = true_sensing ? Sensed{pose, c.fingers}  // the estimator is not run: nothing reads it
+                        : sensed(estimator.update(world.q(), world.qd(), c.links, dt));
     if (c.held && seen.pose.position.allFinite()) estimate.add(seen.pose, pose);
     const ObjectPose commanded = to_true(ctrl.reference(world.time()));
     if (task >= 0) meter(m, judged(tasks[task]), commanded, to_true(ctrl.goal()), pose, c, world.time(), dt, s);

@@ -20,8 +20,8 @@ TEST(ScenarioContact, RollingFrictionIsOnUnlessSwitchedOff) {
             "scenario: contact.rolling_friction: must be true or false");
 }
 
-// The switch reaches every trial's world (the per-trial draw once dropped it,
-// so that switching it off changed nothing) and there changes the held ball.
+// The switch reaches every trial's world through the per-trial draw, which
+// rebuilds the contact parameters, and there changes the held ball.
 TEST(ScenarioContact, TheRollingFrictionSwitchReachesATrialsWorld) {
   Scenario off = test::paper();
   off.world.contact.fingertip.rolling_friction = off.world.contact.link.rolling_friction = false;

@@ -144,7 +144,7 @@ TEST(Urdf, MalformedUrdfsAreClearErrors) {
   std::string neg_mass = bad_mass;
   neg_mass.replace(neg_mass.find("abc"), 3, "-1");
   EXPECT_NE(message(neg_mass).find("negative mass"), std::string::npos) << message(neg_mass);
-  // Finite but beyond any hand: a mass of 1e308 kg (it stepped Bullet's world to NaN) and an
+  // Finite but beyond any hand (Bullet's dynamics overflow on them): a mass of 1e308 kg and an
   // inertia of 1e308 kg m^2; the largest accepted values still load.
   std::string huge_mass = bad_mass;
   huge_mass.replace(huge_mass.find("abc"), 3, "1e308");
